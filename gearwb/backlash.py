@@ -1,0 +1,96 @@
+"""Backlash: the paper's model (eq. 9) and the handbook ranges it is compared with.
+
+All values are circumferential backlash j_t on the pitch circle, mm, unless a
+name says otherwise.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+MM_PER_INCH = 25.4
+
+
+def model_backlash(module_mm: ArrayLike, pressure_angle_deg: ArrayLike) -> np.ndarray:
+    """Eq. 9, j = f(d_p, 1/z, 1/a), in the form j = d_p / (2 z a[deg]) = m / (2 a[deg]),
+    which reproduces the paper's Table 2 at 20 deg."""
+    return np.asarray(module_mm, dtype=float) / (2 * np.asarray(pressure_angle_deg, dtype=float))
+
+
+# The paper's "suggested backlash" (Radzevich 2012), by module: (min, max) mm.
+RADZEVICH_BY_MODULE: dict[float, tuple[float, float]] = {
+    25: (0.63, 1.02), 18: (0.46, 0.69), 12: (0.35, 0.51), 10: (0.28, 0.41),
+    8: (0.23, 0.36), 6: (0.18, 0.28), 5: (0.15, 0.23), 4: (0.13, 0.20),
+    3: (0.10, 0.15), 2: (0.08, 0.13), 1: (0.05, 0.10),
+}
+
+# AGMA coarse-pitch spur gears: normal backlash, inches. Columns: diametral
+# pitch bands [low, high); rows: centre distance bands (low, high] in inches.
+AGMA_PITCH_BANDS = np.array([0.5, 2.0, 3.5, 6.0, 10.0, 20.0])
+AGMA_CENTRE_BANDS = np.array([0.0, 5, 10, 20, 30, 40, 50, 80, 100, 120])
+_ = None
+AGMA_NORMAL_IN = np.array([  # [row][column] = (min, max) or None
+    [_, _, _, _, (.005, .015)],
+    [_, _, _, (.010, .020), (.010, .020)],
+    [_, _, (.020, .030), (.015, .025), (.010, .020)],
+    [_, (.030, .040), (.025, .030), (.020, .030), _],
+    [(.040, .060), (.035, .045), (.030, .040), (.025, .035), _],
+    [(.050, .070), (.040, .055), (.035, .050), (.030, .040), _],
+    [(.060, .080), (.045, .065), (.040, .060), _, _],
+    [(.070, .095), (.050, .080), _, _, _],
+    [(.080, .110), _, _, _, _],
+], dtype=object)
+del _
+
+_RADZEVICH_MODULES = np.array(sorted(RADZEVICH_BY_MODULE))
+_RADZEVICH_RANGES = np.array([RADZEVICH_BY_MODULE[m] for m in sorted(RADZEVICH_BY_MODULE)])
+_AGMA_MIN = np.array([[c[0] if c else np.nan for c in row] for row in AGMA_NORMAL_IN])
+_AGMA_MAX = np.array([[c[1] if c else np.nan for c in row] for row in AGMA_NORMAL_IN])
+
+
+def radzevich_range(module_mm: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    """(min, max) mm where the module is one of the table's; NaN elsewhere."""
+    m = np.asarray(module_mm, dtype=float)
+    i = np.clip(np.searchsorted(_RADZEVICH_MODULES, m), 0, len(_RADZEVICH_MODULES) - 1)
+    hit = np.isclose(_RADZEVICH_MODULES[i], m, rtol=0, atol=1e-9)
+    return (np.where(hit, _RADZEVICH_RANGES[i, 0], np.nan),
+            np.where(hit, _RADZEVICH_RANGES[i, 1], np.nan))
+
+
+def agma_range(module_mm: ArrayLike, centre_distance_mm: ArrayLike,
+               pressure_angle_rad: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    """(min, max) circumferential mm from the AGMA table; NaN where it has no entry.
+
+    The table gives normal backlash in inches: times 25.4, divided by cos a.
+    """
+    pitch = MM_PER_INCH / np.asarray(module_mm, dtype=float)
+    centre_in = np.asarray(centre_distance_mm, dtype=float) / MM_PER_INCH
+    col = np.searchsorted(AGMA_PITCH_BANDS, pitch, side="right") - 1
+    row = np.searchsorted(AGMA_CENTRE_BANDS, centre_in, side="left") - 1
+    inside = (col >= 0) & (col < _AGMA_MIN.shape[1]) & (row >= 0) & (row < _AGMA_MIN.shape[0])
+    col_c = np.clip(col, 0, _AGMA_MIN.shape[1] - 1)
+    row_c = np.clip(row, 0, _AGMA_MIN.shape[0] - 1)
+    to_mm = MM_PER_INCH / np.cos(pressure_angle_rad)
+    low = np.where(inside, _AGMA_MIN[row_c, col_c], np.nan) * to_mm
+    high = np.where(inside, _AGMA_MAX[row_c, col_c], np.nan) * to_mm
+    return low, high
+
+
+def recommended_range(module_mm: ArrayLike, centre_distance_mm: ArrayLike,
+                      pressure_angle_rad: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+    """The by-module table where it has the module, else AGMA by centre distance
+    and diametral pitch; NaN where neither has a row (no extrapolation)."""
+    r_low, r_high = radzevich_range(module_mm)
+    a_low, a_high = agma_range(module_mm, centre_distance_mm, pressure_angle_rad)
+    use_r = ~np.isnan(r_low)
+    return np.where(use_r, r_low, a_low), np.where(use_r, r_high, a_high)
+
+
+def recommended_source(module_mm: float, centre_distance_mm: float,
+                       pressure_angle_rad: float) -> str:
+    """Which table the recommended range comes from, in words, or '' for none."""
+    if not np.isnan(radzevich_range(module_mm)[0]):
+        return "by-module table (Radzevich 2012)"
+    if not np.isnan(agma_range(module_mm, centre_distance_mm, pressure_angle_rad)[0]):
+        return "AGMA coarse-pitch table"
+    return ""

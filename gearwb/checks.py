@@ -1,0 +1,146 @@
+"""The checks of a designed pair: the paper's (minimum teeth, interference,
+backlash, cutter) and the ones every gear designer adds (undercut, pointed
+teeth, contact ratio, tip clearance, pressure angle).
+
+Each check reads a PairDesign and yields Findings whose messages carry the
+numbers that decided them.
+"""
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Callable, Iterable, Iterator
+
+from .cutters import cutter_label, cutter_range
+from .findings import Finding, Level
+from .inputs import BacklashSource
+
+if TYPE_CHECKING:
+    from .design import PairDesign, WheelDesign
+
+CONTACT_RATIO_WARN = 1.2
+TIP_THICKNESS_WARN_MODULES = 0.2
+PRESSURE_ANGLE_USUAL_DEG = (14.5, 30.0)
+
+
+def run_checks(d: "PairDesign") -> Iterator[Finding]:
+    for check in CHECKS:
+        yield from check(d)
+
+
+def _pressure_angle(d: "PairDesign") -> Iterable[Finding]:
+    a = d.inputs.pressure_angle_deg
+    low, high = PRESSURE_ANGLE_USUAL_DEG
+    if not low <= a <= high:
+        yield Finding(Level.WARNING, "pressure-angle",
+                      f"pressure angle {a:g} deg is outside the usual {low:g}-{high:g} deg; "
+                      "no standard cutters exist for it")
+
+
+def _root_fillet(d: "PairDesign") -> Iterable[Finding]:
+    asked = d.inputs.root_fillet_factor
+    if d.root_fillet_factor < asked:
+        yield Finding(Level.WARNING, "root-fillet",
+                      f"RootFilletFactor {asked:g} does not fit on the basic rack tooth at "
+                      f"{d.inputs.pressure_angle_deg:g} deg and DedendumFactor "
+                      f"{d.inputs.dedendum_factor:g}; the root is cut by the full-round rack, "
+                      f"{d.root_fillet_factor:.4f} m (set at most that to silence this)")
+
+
+def _min_teeth(d: "PairDesign") -> Iterable[Finding]:
+    small = min(d.wheels, key=lambda w: w.teeth)
+    if small.teeth < d.min_pinion_teeth:
+        yield Finding(Level.WARNING, "min-teeth",
+                      f"{small.name.lower()} has {small.teeth} teeth, fewer than "
+                      f"z_min = {d.min_pinion_teeth:.2f} (eq. 2, u = "
+                      f"{max(d.ratio, 1 / d.ratio):.4g}, k = {d.inputs.addendum_factor:g}) "
+                      "for standard teeth free of interference")
+
+
+def _interference(d: "PairDesign") -> Iterable[Finding]:
+    for wheel, mate in ((d.gear, d.pinion), (d.pinion, d.gear)):
+        if wheel.tip_radius > wheel.tip_limit_radius + 1e-12:
+            yield Finding(Level.WARNING, "interference",
+                          f"{wheel.name.lower()} tip radius {wheel.tip_radius:.4f} mm exceeds "
+                          f"the limit {wheel.tip_limit_radius:.4f} mm (eq. 6-8): it digs "
+                          f"into the {mate.name.lower()}'s flank below its base circle")
+
+
+def _backlash(d: "PairDesign") -> Iterable[Finding]:
+    i = d.inputs
+    yield Finding(Level.INFO, "backlash",
+                  f"backlash {d.backlash:.4f} mm ({i.backlash_source.value}, by "
+                  f"{i.backlash_by.value}); eq. 9 model m/(2 alpha) = {d.model_backlash:.4f} mm")
+    if d.recommended_backlash is None:
+        used = " the model value is used" if i.backlash_source is BacklashSource.RECOMMENDED else ""
+        yield Finding(Level.WARNING if used else Level.INFO, "no-recommendation",
+                      f"no recommended backlash for module {i.module_mm:g} mm at centre "
+                      f"distance {d.standard_centre_distance:.4g} mm: neither the by-module "
+                      f"table nor the AGMA coarse-pitch table has a row;{used or ' not checked'}")
+        return
+    low, high = d.recommended_backlash
+    yield Finding(Level.INFO, "recommended-backlash",
+                  f"recommended {low:.4f}-{high:.4f} mm ({d.recommended_source})")
+    if d.backlash > 0 and not low - 1e-12 <= d.backlash <= high + 1e-12:
+        yield Finding(Level.WARNING, "backlash-range",
+                      f"backlash {d.backlash:.4f} mm is outside the recommended "
+                      f"{low:.4f}-{high:.4f} mm")
+
+
+def _cutters(d: "PairDesign") -> Iterable[Finding]:
+    for w in d.wheels:
+        if w.cutter:
+            yield Finding(Level.INFO, "cutter",
+                          f"{w.name.lower()}: cutter {cutter_label(w.cutter)} "
+                          f"({cutter_range(w.cutter)}) for {w.teeth} teeth")
+        else:
+            yield Finding(Level.INFO, "no-cutter",
+                          f"{w.name.lower()}: no standard formed cutter for {w.teeth} teeth "
+                          "(the set starts at 12); generate it")
+
+
+def _undercut(d: "PairDesign") -> Iterable[Finding]:
+    for w in d.wheels:
+        if w.teeth < w.undercut_limit_teeth - 1e-9:
+            yield Finding(Level.WARNING, "undercut",
+                          f"{w.name.lower()} with {w.teeth} teeth and x = {w.shift:g} is "
+                          f"undercut by the basic rack (needs z >= 2(k - x)/sin^2 alpha = "
+                          f"{w.undercut_limit_teeth:.2f})")
+
+
+def _pointed(d: "PairDesign") -> Iterable[Finding]:
+    m = d.inputs.module_mm
+    for w in d.wheels:
+        if w.tip_thickness <= 0:
+            yield Finding(Level.ERROR, "pointed",
+                          f"{w.name.lower()} teeth come to a point below the tip circle "
+                          f"(tip thickness {w.tip_thickness:.4f} mm): reduce its profile shift "
+                          "or addendum")
+        elif w.tip_thickness < TIP_THICKNESS_WARN_MODULES * m:
+            yield Finding(Level.WARNING, "thin-tip",
+                          f"{w.name.lower()} tip thickness {w.tip_thickness:.4f} mm is under "
+                          f"{TIP_THICKNESS_WARN_MODULES:g} m = {TIP_THICKNESS_WARN_MODULES * m:.4f} mm")
+
+
+def _contact_ratio(d: "PairDesign") -> Iterable[Finding]:
+    e = d.contact_ratio
+    if e < 1:
+        yield Finding(Level.ERROR, "contact-ratio",
+                      f"contact ratio {e:.4f} < 1: the mesh loses contact between tooth pairs")
+    elif e < CONTACT_RATIO_WARN:
+        yield Finding(Level.WARNING, "low-contact-ratio",
+                      f"contact ratio {e:.4f} is under {CONTACT_RATIO_WARN:g}")
+
+
+def _tip_clearance(d: "PairDesign") -> Iterable[Finding]:
+    for wheel, mate in ((d.pinion, d.gear), (d.gear, d.pinion)):
+        clearance = d.centre_distance - wheel.tip_radius - mate.root_radius
+        if clearance < -1e-12:
+            yield Finding(Level.ERROR, "tip-clearance",
+                          f"{wheel.name.lower()} tip reaches {-clearance:.4f} mm past the "
+                          f"{mate.name.lower()}'s root circle at centre distance "
+                          f"{d.centre_distance:.4f} mm")
+
+
+CHECKS: tuple[Callable[["PairDesign"], Iterable[Finding]], ...] = (
+    _pressure_angle, _root_fillet, _min_teeth, _interference, _backlash, _cutters, _undercut,
+    _pointed, _contact_ratio, _tip_clearance,
+)

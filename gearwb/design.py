@@ -1,0 +1,164 @@
+"""One spur gear pair, designed: every size and result of the design note, section 2.
+
+``design_pair(inputs)`` is the single entry point; the checks that turn the
+numbers into findings live in ``checks``.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+from . import sizes
+from .backlash import model_backlash, recommended_range, recommended_source
+from .checks import run_checks
+from .cutters import cutter_number
+from .errors import GearInputError
+from .findings import Finding, status_of, summary_of
+from .inputs import BacklashBy, BacklashSource, GearPairInputs, max_root_fillet_factor
+from .involute import inv
+from .interference import min_pinion_teeth, tip_limit_radius, undercut_limit_teeth
+
+
+@dataclass(frozen=True)
+class WheelDesign:
+    """One wheel of the pair. Radii and lengths in mm, angles in radians."""
+    name: str                       # "Pinion" or "Gear"
+    teeth: int
+    shift: float                    # profile shift coefficient x
+    pitch_radius: float
+    base_radius: float
+    tip_radius: float
+    root_radius: float
+    working_pitch_radius: float
+    thinning: float                 # tooth thickness removed on the pitch circle, mm
+    tooth_thickness: float          # on the reference pitch circle, after thinning
+    half_thickness_angle: float     # half the angular tooth thickness at the pitch circle
+    tip_thickness: float
+    tip_limit_radius: float         # eq. 7: tips beyond this interfere
+    undercut_limit_teeth: float
+    cutter: int                     # 1..8, 0 for none
+    span_teeth: int
+    span: float
+
+
+@dataclass(frozen=True)
+class PairDesign:
+    inputs: GearPairInputs
+    pinion: WheelDesign
+    gear: WheelDesign
+    ratio: float
+    standard_centre_distance: float
+    centre_distance: float          # a_w, where the wheels are placed
+    working_pressure_angle: float   # rad
+    contact_ratio: float
+    path_of_contact: float
+    backlash: float                 # j_t applied, on the working pitch circle
+    model_backlash: float
+    recommended_backlash: tuple[float, float] | None
+    recommended_source: str
+    min_pinion_teeth: float         # eq. 1 / 2 for the smaller wheel
+    root_fillet_factor: float       # as built: the input, or the full-round limit below it
+    findings: tuple[Finding, ...]
+
+    @property
+    def working_pressure_angle_deg(self) -> float:
+        return math.degrees(self.working_pressure_angle)
+
+    @property
+    def status(self) -> str:
+        return status_of(self.findings)
+
+    @property
+    def summary(self) -> str:
+        return summary_of(self.findings)
+
+    @property
+    def wheels(self) -> tuple[WheelDesign, WheelDesign]:
+        return (self.pinion, self.gear)
+
+
+def design_pair(inputs: GearPairInputs | None = None, **properties: object) -> PairDesign:
+    """Design a pair from inputs (or from property names: ``Module=3, PinionTeeth=17``)."""
+    if inputs is None:
+        inputs = GearPairInputs.from_properties(**properties)
+    elif properties:
+        inputs = inputs.with_properties(**properties)
+    draft = _compute(inputs)
+    return replace(draft, findings=tuple(run_checks(draft)))
+
+
+def _compute(i: GearPairInputs) -> PairDesign:
+    m, alpha = i.module_mm, i.pressure_angle_rad
+    z1, z2, x1, x2 = i.pinion_teeth, i.gear_teeth, i.pinion_shift, i.gear_shift
+    a = float(sizes.standard_centre_distance(m, z1, z2))
+    rec_low, rec_high = (float(v) for v in recommended_range(m, a, alpha))
+    recommended = None if math.isnan(rec_low) else (rec_low, rec_high)
+    j_model = float(model_backlash(m, i.pressure_angle_deg))
+    j = _applied_backlash(i, j_model, recommended)
+
+    by_centre = i.backlash_by is BacklashBy.CENTRE_DISTANCE
+    alpha_w = float(sizes.working_pressure_angle(m, z1, z2, x1, x2, alpha, j if by_centre else 0.0))
+    if math.isnan(alpha_w):
+        raise GearInputError("PinionProfileShift", x1,
+                             f"PinionProfileShift + GearProfileShift above "
+                             f"{_shift_sum_floor(z1, z2, alpha):.4g}",
+                             f"with GearProfileShift = {x2:g} the wheels cannot mesh")
+    a_w = float(sizes.working_centre_distance(a, alpha, alpha_w))
+    # Each tooth is thinned by half: on the working pitch circle they add up to j.
+    thinning = 0.0 if by_centre else j * a / (2 * a_w)
+
+    pinion = _wheel("Pinion", i, z1, x1, thinning, a_w, alpha_w, a)
+    gear = _wheel("Gear", i, z2, x2, thinning, a_w, alpha_w, a)
+    path = float(sizes.path_of_contact(pinion.tip_radius, pinion.base_radius,
+                                       gear.tip_radius, gear.base_radius, a_w, alpha_w))
+    small, large = sorted((z1, z2))
+    return PairDesign(
+        inputs=i, pinion=pinion, gear=gear, ratio=z2 / z1,
+        standard_centre_distance=a, centre_distance=a_w, working_pressure_angle=alpha_w,
+        contact_ratio=path / (math.pi * m * math.cos(alpha)), path_of_contact=path,
+        backlash=j, model_backlash=j_model, recommended_backlash=recommended,
+        recommended_source=recommended_source(m, a, alpha),
+        min_pinion_teeth=float(min_pinion_teeth(large / small, alpha, i.addendum_factor)),
+        root_fillet_factor=min(i.root_fillet_factor,
+                               max_root_fillet_factor(alpha, i.dedendum_factor)),
+        findings=(),
+    )
+
+
+def _shift_sum_floor(z1: int, z2: int, alpha: float) -> float:
+    """The shift sum x1 + x2 at which inv a_w reaches zero: no mesh below it."""
+    return -float(inv(alpha)) * (z1 + z2) / (2 * math.tan(alpha))
+
+
+def _applied_backlash(i: GearPairInputs, j_model: float,
+                      recommended: tuple[float, float] | None) -> float:
+    source = i.backlash_source
+    if source is BacklashSource.NONE:
+        return 0.0
+    if source is BacklashSource.CUSTOM:
+        return i.custom_backlash_mm
+    if source is BacklashSource.RECOMMENDED and recommended is not None:
+        return sum(recommended) / 2
+    return j_model  # Model, and Recommended where no table applies (a finding says so)
+
+
+def _wheel(name: str, i: GearPairInputs, z: int, x: float, thinning: float,
+           a_w: float, alpha_w: float, a: float) -> WheelDesign:
+    m, alpha = i.module_mm, i.pressure_angle_rad
+    r = float(sizes.pitch_radius(m, z))
+    rb = float(sizes.base_radius(m, z, alpha))
+    ra = float(sizes.tip_radius(m, z, i.addendum_factor, x))
+    k = int(sizes.span_teeth(z, alpha))
+    return WheelDesign(
+        name=name, teeth=z, shift=x, pitch_radius=r, base_radius=rb, tip_radius=ra,
+        root_radius=float(sizes.root_radius(m, z, i.dedendum_factor, x)),
+        working_pitch_radius=r * a_w / a,
+        thinning=thinning,
+        tooth_thickness=float(sizes.reference_tooth_thickness(m, x, alpha)) - thinning,
+        half_thickness_angle=float(sizes.half_thickness_angle(m, z, x, alpha, thinning)),
+        tip_thickness=float(sizes.thickness_at(ra, m, z, x, alpha, thinning)),
+        tip_limit_radius=float(tip_limit_radius(rb, a_w, alpha_w)),
+        undercut_limit_teeth=float(undercut_limit_teeth(alpha, i.addendum_factor, x)),
+        cutter=int(cutter_number(z)),
+        span_teeth=k, span=float(sizes.span_length(m, z, k, x, alpha, thinning)),
+    )

@@ -1,0 +1,73 @@
+"""Plain-text reports: the design report of one pair and the paper's Table 2."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .cutters import cutter_label
+from .design import PairDesign
+from .sweep import sweep
+
+# The modules of the paper's Table 2, in its order.
+TABLE2_MODULES_MM = (25, 20, 18, 12, 15, 10, 8, 7, 6, 5, 4, 3, 2, 1)
+
+
+def design_report(d: PairDesign) -> str:
+    i = d.inputs
+    lines = [
+        f"Spur gear pair  m = {i.module_mm:g} mm, alpha = {i.pressure_angle_deg:g} deg, "
+        f"z = {i.pinion_teeth} / {i.gear_teeth}",
+        "",
+        f"{'':28}{'pinion':>14}{'gear':>14}",
+    ]
+    rows = [
+        ("teeth", lambda w: f"{w.teeth}"),
+        ("profile shift x", lambda w: f"{w.shift:g}"),
+        ("pitch diameter, mm", lambda w: f"{2 * w.pitch_radius:.4f}"),
+        ("base diameter, mm", lambda w: f"{2 * w.base_radius:.4f}"),
+        ("tip diameter, mm", lambda w: f"{2 * w.tip_radius:.4f}"),
+        ("root diameter, mm", lambda w: f"{2 * w.root_radius:.4f}"),
+        ("tip limit radius (eq. 7), mm", lambda w: f"{w.tip_limit_radius:.4f}"),
+        ("tooth thickness, mm", lambda w: f"{w.tooth_thickness:.4f}"),
+        ("tip thickness, mm", lambda w: f"{w.tip_thickness:.4f}"),
+        ("cutter", lambda w: cutter_label(w.cutter)),
+        ("span W_k, mm", lambda w: f"W_{w.span_teeth} = {w.span:.4f}"),
+    ]
+    for label, cell in rows:
+        lines.append(f"{label:28}{cell(d.pinion):>14}{cell(d.gear):>14}")
+    rec = d.recommended_backlash
+    lines += [
+        "",
+        f"gear ratio u                {d.ratio:.4f}",
+        f"standard centre distance    {d.standard_centre_distance:.4f} mm",
+        f"centre distance a_w         {d.centre_distance:.4f} mm",
+        f"working pressure angle      {math.degrees(d.working_pressure_angle):.4f} deg",
+        f"contact ratio               {d.contact_ratio:.4f}",
+        f"backlash applied            {d.backlash:.4f} mm ({i.backlash_source.value}, "
+        f"{i.backlash_by.value})",
+        f"backlash model (eq. 9)      {d.model_backlash:.4f} mm",
+        "recommended backlash        "
+        + (f"{rec[0]:.4f}-{rec[1]:.4f} mm" if rec else "no table row"),
+        f"min pinion teeth (eq. 2)    {d.min_pinion_teeth:.2f}",
+        "",
+        f"status: {d.status}",
+    ]
+    lines += [f"  {f}" for f in d.findings]
+    return "\n".join(lines)
+
+
+def table2(pinion_teeth: int = 20, gear_teeth: int = 40, pressure_angle_deg: float = 20.0,
+           modules_mm: tuple[float, ...] = TABLE2_MODULES_MM) -> str:
+    """The paper's Table 2 for the stated pair: interference verdict, suggested
+    range and model backlash, one row per module, computed by the sweep."""
+    r = sweep(np.array(modules_mm, dtype=float), pressure_angle_deg, pinion_teeth, gear_teeth)
+    lines = [f"Table 2: z = {pinion_teeth} / {gear_teeth}, alpha = {pressure_angle_deg:g} deg",
+             f"{'Module':>6}  {'Interference':<18}{'Suggested backlash (mm)':<26}"
+             "Backlash from model (mm)"]
+    for n, m in enumerate(modules_mm):
+        verdict = "Interference" if r.interferes[n] else "Interference-free"
+        low, high = r.recommended_min[n], r.recommended_max[n]
+        suggested = "No matching values" if np.isnan(low) else f"{low:.2f} - {high:.2f}"
+        lines.append(f"{m:>6g}  {verdict:<18}{suggested:<26}{r.model_backlash[n]:.3f}")
+    return "\n".join(lines)

@@ -1,0 +1,26 @@
+<?xml version="1.0" encoding="UTF-8" standalone="no" ?>
+<package format="1" xmlns="https://wiki.freecad.org/Package_Metadata">
+  <name>gearwb</name>
+  <description>A checked, parametric spur gear pair in one click: true involute sketches with a generated root, the interference, backlash and cutter checks of Anakhu et al., contact ratio, undercut and pointed-tooth checks, placed meshed at the working centre distance.</description>
+  <version>0.1.0</version>
+  <date>2026-12-12</date>
+  <maintainer email="gearwb@users.noreply.invalid">gearwb developers</maintainer>
+  <license file="gearwb/LICENSE">LGPL-2.1-or-later</license>
+  <url type="repository" branch="main">https://example.invalid/gearwb</url>
+  <url type="readme">https://example.invalid/gearwb/README.md</url>
+  <icon>icons/gearwb.svg</icon>
+  <freecadmin>0.20.0</freecadmin>
+  <depend type="python">numpy</depend>
+  <content>
+    <workbench>
+      <name>Gear Pair</name>
+      <classname>GearPairWorkbench</classname>
+      <subdirectory>./</subdirectory>
+      <icon>icons/gearwb.svg</icon>
+      <freecadmin>0.20.0</freecadmin>
+      <tag>gear</tag>
+      <tag>involute</tag>
+      <tag>mechanical</tag>
+    </workbench>
+  </content>
+</package>

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# gearwb's one entry point. On a fresh Debian machine each command installs what
+# it is missing (FreeCAD's headless package and pytest, from Debian's packages).
+#   bash run.sh main [--out DIR] [Property=value ...]  build the default pair (or the given inputs)
+#   bash run.sh test [pytest args]                     the whole test suite
+#   bash run.sh bench                                  every benchmark, as a table
+#   bash run.sh table2 [pinion gear]                   the paper's Table 2
+#   bash run.sh install | uninstall                    link the workbench into FreeCAD's Mod folder
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+# FreeCAD's Python modules are built for the system Python, not whatever is first on PATH.
+PY=/usr/bin/python3
+
+need_packages() {
+  local missing=()
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "run.sh: installing ${missing[*]} from Debian's packages" >&2
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -q >&2
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}" >&2
+}
+
+headless() { need_packages freecad-python3 python3-numpy; }
+
+cmd=${1:-help}
+shift || true
+cd "$here"
+export PYTHONPATH="$here${PYTHONPATH:+:$PYTHONPATH}"
+case "$cmd" in
+  main)
+    headless
+    exec "$PY" -m gearwb build "$@" ;;
+  test)
+    headless
+    need_packages python3-pytest python3-hypothesis
+    exec "$PY" -m pytest -q -p no:cacheprovider tests "$@" ;;
+  bench)
+    headless
+    exec "$PY" tests/benchmark.py "$@" ;;
+  table2)
+    need_packages python3-numpy
+    exec "$PY" -m gearwb table2 "$@" ;;
+  install|uninstall)
+    headless
+    exec "$PY" -m gearwb "$cmd" "$@" ;;
+  *)
+    sed -n '2,8p' "$0"; exit 2 ;;
+esac

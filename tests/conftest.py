@@ -1,0 +1,30 @@
+"""Shared test set-up. FreeCAD's modules are found where Debian installs them;
+tests that need FreeCAD import it for real and fail (never skip) without it."""
+from __future__ import annotations
+
+import os
+import sys
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FREECAD_LIB_DIRS = ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib")
+for _d in FREECAD_LIB_DIRS:
+    if os.path.isdir(_d) and _d not in sys.path:
+        sys.path.append(_d)
+if ROOT not in sys.path:
+    sys.path.insert(0, ROOT)
+
+
+@pytest.fixture
+def App():
+    import FreeCAD
+
+    return FreeCAD
+
+
+@pytest.fixture
+def doc(App):
+    d = App.newDocument("gearwb_test")
+    yield d
+    App.closeDocument(d.Name)
