@@ -14,7 +14,7 @@ MM_PER_INCH = 25.4
 def model_backlash(module_mm: ArrayLike, pressure_angle_deg: ArrayLike) -> np.ndarray:
     """Eq. 9, j = f(d_p, 1/z, 1/a), in the form j = d_p / (2 z a[deg]) = m / (2 a[deg]),
     which reproduces the paper's Table 2 at 20 deg."""
-    return np.asarray(module_mm, dtype=float) / (2 * np.asarray(pressure_angle_deg, dtype=float))
+    return module_mm / (2 * pressure_angle_deg)
 
 
 # The paper's "suggested backlash" (Radzevich 2012), by module: (min, max) mm.
@@ -50,9 +50,9 @@ _AGMA_MAX = np.array([[c[1] if c else np.nan for c in row] for row in AGMA_NORMA
 
 def radzevich_range(module_mm: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """(min, max) mm where the module is one of the table's; NaN elsewhere."""
-    m = np.asarray(module_mm, dtype=float)
-    i = np.clip(np.searchsorted(_RADZEVICH_MODULES, m), 0, len(_RADZEVICH_MODULES) - 1)
-    hit = np.isclose(_RADZEVICH_MODULES[i], m, rtol=0, atol=1e-9)
+    m = module_mm
+    i = np.minimum(np.searchsorted(_RADZEVICH_MODULES, m), len(_RADZEVICH_MODULES) - 1)
+    hit = np.abs(_RADZEVICH_MODULES[i] - m) < 1e-9
     return (np.where(hit, _RADZEVICH_RANGES[i, 0], np.nan),
             np.where(hit, _RADZEVICH_RANGES[i, 1], np.nan))
 
@@ -63,34 +63,32 @@ def agma_range(module_mm: ArrayLike, centre_distance_mm: ArrayLike,
 
     The table gives normal backlash in inches: times 25.4, divided by cos a.
     """
-    pitch = MM_PER_INCH / np.asarray(module_mm, dtype=float)
-    centre_in = np.asarray(centre_distance_mm, dtype=float) / MM_PER_INCH
+    pitch = MM_PER_INCH / module_mm
+    centre_in = centre_distance_mm / MM_PER_INCH
+    rows, cols = _AGMA_MIN.shape
     col = np.searchsorted(AGMA_PITCH_BANDS, pitch, side="right") - 1
     row = np.searchsorted(AGMA_CENTRE_BANDS, centre_in, side="left") - 1
-    inside = (col >= 0) & (col < _AGMA_MIN.shape[1]) & (row >= 0) & (row < _AGMA_MIN.shape[0])
-    col_c = np.clip(col, 0, _AGMA_MIN.shape[1] - 1)
-    row_c = np.clip(row, 0, _AGMA_MIN.shape[0] - 1)
+    inside = (col >= 0) & (col < cols) & (row >= 0) & (row < rows)
+    col_c, row_c = np.minimum(np.maximum(col, 0), cols - 1), np.minimum(np.maximum(row, 0), rows - 1)
     to_mm = MM_PER_INCH / np.cos(pressure_angle_rad)
     low = np.where(inside, _AGMA_MIN[row_c, col_c], np.nan) * to_mm
     high = np.where(inside, _AGMA_MAX[row_c, col_c], np.nan) * to_mm
     return low, high
 
 
+# Where a recommended range comes from: the codes recommended_range returns.
+NO_TABLE, BY_MODULE_TABLE, AGMA_TABLE = 0, 1, 2
+TABLE_NAMES = {NO_TABLE: "", BY_MODULE_TABLE: "by-module table (Radzevich 2012)",
+               AGMA_TABLE: "AGMA coarse-pitch table"}
+
+
 def recommended_range(module_mm: ArrayLike, centre_distance_mm: ArrayLike,
-                      pressure_angle_rad: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
-    """The by-module table where it has the module, else AGMA by centre distance
-    and diametral pitch; NaN where neither has a row (no extrapolation)."""
+                      pressure_angle_rad: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(min, max, table code): the by-module table where it has the module, else
+    AGMA by centre distance and diametral pitch; NaN and NO_TABLE where neither
+    has a row (no extrapolation)."""
     r_low, r_high = radzevich_range(module_mm)
     a_low, a_high = agma_range(module_mm, centre_distance_mm, pressure_angle_rad)
     use_r = ~np.isnan(r_low)
-    return np.where(use_r, r_low, a_low), np.where(use_r, r_high, a_high)
-
-
-def recommended_source(module_mm: float, centre_distance_mm: float,
-                       pressure_angle_rad: float) -> str:
-    """Which table the recommended range comes from, in words, or '' for none."""
-    if not np.isnan(radzevich_range(module_mm)[0]):
-        return "by-module table (Radzevich 2012)"
-    if not np.isnan(agma_range(module_mm, centre_distance_mm, pressure_angle_rad)[0]):
-        return "AGMA coarse-pitch table"
-    return ""
+    table = np.where(use_r, BY_MODULE_TABLE, np.where(np.isnan(a_low), NO_TABLE, AGMA_TABLE))
+    return np.where(use_r, r_low, a_low), np.where(use_r, r_high, a_high), table

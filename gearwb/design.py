@@ -9,7 +9,7 @@ import math
 from dataclasses import dataclass, replace
 
 from . import sizes
-from .backlash import model_backlash, recommended_range, recommended_source
+from .backlash import TABLE_NAMES, model_backlash, recommended_range
 from .checks import run_checks
 from .cutters import cutter_number
 from .errors import GearInputError
@@ -91,7 +91,8 @@ def _compute(i: GearPairInputs) -> PairDesign:
     m, alpha = i.module_mm, i.pressure_angle_rad
     z1, z2, x1, x2 = i.pinion_teeth, i.gear_teeth, i.pinion_shift, i.gear_shift
     a = float(sizes.standard_centre_distance(m, z1, z2))
-    rec_low, rec_high = (float(v) for v in recommended_range(m, a, alpha))
+    rec_low, rec_high, table = recommended_range(m, a, alpha)
+    rec_low, rec_high = float(rec_low), float(rec_high)
     recommended = None if math.isnan(rec_low) else (rec_low, rec_high)
     j_model = float(model_backlash(m, i.pressure_angle_deg))
     j = _applied_backlash(i, j_model, recommended)
@@ -117,7 +118,7 @@ def _compute(i: GearPairInputs) -> PairDesign:
         standard_centre_distance=a, centre_distance=a_w, working_pressure_angle=alpha_w,
         contact_ratio=path / (math.pi * m * math.cos(alpha)), path_of_contact=path,
         backlash=j, model_backlash=j_model, recommended_backlash=recommended,
-        recommended_source=recommended_source(m, a, alpha),
+        recommended_source=TABLE_NAMES[int(table)],
         min_pinion_teeth=float(min_pinion_teeth(large / small, alpha, i.addendum_factor)),
         root_fillet_factor=min(i.root_fillet_factor,
                                max_root_fillet_factor(alpha, i.dedendum_factor)),

@@ -20,18 +20,20 @@ def arc_inv(value: ArrayLike) -> np.ndarray:
     steps for every involute angle below 80 degrees.
     """
     y = np.asarray(value, dtype=float)
-    a = np.cbrt(3.0 * y) - 0.4 * y
-    a = np.clip(a, 0.0, 1.4)
+    # The series start overshoots nowhere below inv = 1.3 (a = 62 deg), and
+    # Newton's iteration on the convex tan(a) - a then falls monotonically.
+    y_pos = np.maximum(y, 1e-18)  # inv(0) = 0 has a root where the slope vanishes
+    a = np.cbrt(3.0 * y_pos) - 0.4 * y_pos
     for _ in range(40):
         t = np.tan(a)
-        step = np.divide(t - a - y, t * t, out=np.zeros_like(a), where=t != 0)
-        a = np.clip(a - step, 0.0, 1.55)
-        if np.all(np.abs(step) < ATOL_RAD):
+        step = (t - a - y_pos) / (t * t)
+        a = a - step
+        if np.max(np.abs(step)) < ATOL_RAD:
             break
-    return a
+    return np.where(y > 0, a, 0.0)
 
 
 def pressure_angle_at(radius: ArrayLike, base_radius: ArrayLike) -> np.ndarray:
     """Profile angle of an involute at ``radius`` (>= base radius)."""
     ratio = np.asarray(base_radius, dtype=float) / np.asarray(radius, dtype=float)
-    return np.arccos(np.clip(ratio, -1.0, 1.0))
+    return np.arccos(np.minimum(ratio, 1.0))

@@ -1,6 +1,6 @@
 """Sizes of the wheels and the mesh (ISO 21771 notation).
 
-Every function takes scalars or numpy arrays alike, so the single-design path and
+Every function takes scalars or numpy arrays alike (not lists), so the single-design path and
 the vectorized sweep share one set of formulas. Lengths in mm, angles in radians.
 """
 from __future__ import annotations
@@ -12,7 +12,7 @@ from .involute import arc_inv, inv, pressure_angle_at
 
 
 def pitch_radius(m: ArrayLike, z: ArrayLike) -> np.ndarray:
-    return np.asarray(m, dtype=float) * np.asarray(z, dtype=float) / 2
+    return m * z / 2
 
 
 def base_radius(m: ArrayLike, z: ArrayLike, alpha: ArrayLike) -> np.ndarray:
@@ -20,20 +20,20 @@ def base_radius(m: ArrayLike, z: ArrayLike, alpha: ArrayLike) -> np.ndarray:
 
 
 def tip_radius(m: ArrayLike, z: ArrayLike, k: ArrayLike, x: ArrayLike) -> np.ndarray:
-    return pitch_radius(m, z) + (np.asarray(k) + np.asarray(x)) * np.asarray(m)
+    return pitch_radius(m, z) + (k + x) * m
 
 
 def root_radius(m: ArrayLike, z: ArrayLike, hf: ArrayLike, x: ArrayLike) -> np.ndarray:
-    return pitch_radius(m, z) - (np.asarray(hf) - np.asarray(x)) * np.asarray(m)
+    return pitch_radius(m, z) - (hf - x) * m
 
 
 def standard_centre_distance(m: ArrayLike, z1: ArrayLike, z2: ArrayLike) -> np.ndarray:
-    return np.asarray(m, dtype=float) * (np.asarray(z1) + np.asarray(z2)) / 2
+    return m * (z1 + z2) / 2
 
 
 def reference_tooth_thickness(m: ArrayLike, x: ArrayLike, alpha: ArrayLike) -> np.ndarray:
     """Unthinned tooth thickness on the reference pitch circle: m (pi/2 + 2 x tan a)."""
-    return np.asarray(m, dtype=float) * (np.pi / 2 + 2 * np.asarray(x) * np.tan(alpha))
+    return m * (np.pi / 2 + 2 * x * np.tan(alpha))
 
 
 def working_pressure_angle(m: ArrayLike, z1: ArrayLike, z2: ArrayLike, x1: ArrayLike,
@@ -47,10 +47,10 @@ def working_pressure_angle(m: ArrayLike, z1: ArrayLike, z2: ArrayLike, x1: Array
     measured on the working pitch circle. Solved by Newton's method in a_w.
     Returns NaN where no positive working pressure angle exists.
     """
-    m = np.asarray(m, dtype=float)
-    zsum = np.asarray(z1, dtype=float) + np.asarray(z2, dtype=float)
-    c = inv(alpha) + 2 * (np.asarray(x1) + np.asarray(x2)) * np.tan(alpha) / zsum
-    d = np.asarray(backlash_t, dtype=float) / (m * np.cos(alpha) * zsum)
+    m = m
+    zsum = z1 + z2
+    c = inv(alpha) + 2 * (x1 + x2) * np.tan(alpha) / zsum
+    d = backlash_t / (m * np.cos(alpha) * zsum)
     meshes = c > 0
     aw = arc_inv(np.where(meshes, c + d * np.cos(alpha), 0.1))
     for _ in range(30):
@@ -63,29 +63,29 @@ def working_pressure_angle(m: ArrayLike, z1: ArrayLike, z2: ArrayLike, x1: Array
 
 
 def working_centre_distance(a: ArrayLike, alpha: ArrayLike, alpha_w: ArrayLike) -> np.ndarray:
-    return np.asarray(a, dtype=float) * np.cos(alpha) / np.cos(alpha_w)
+    return a * np.cos(alpha) / np.cos(alpha_w)
 
 
 def contact_ratio(ra1: ArrayLike, rb1: ArrayLike, ra2: ArrayLike, rb2: ArrayLike,
                   a_w: ArrayLike, alpha_w: ArrayLike, m: ArrayLike,
                   alpha: ArrayLike) -> np.ndarray:
     """Transverse contact ratio: length of the path of contact over the base pitch."""
-    return path_of_contact(ra1, rb1, ra2, rb2, a_w, alpha_w) / (np.pi * np.asarray(m) * np.cos(alpha))
+    return path_of_contact(ra1, rb1, ra2, rb2, a_w, alpha_w) / (np.pi * m * np.cos(alpha))
 
 
 def path_of_contact(ra1: ArrayLike, rb1: ArrayLike, ra2: ArrayLike, rb2: ArrayLike,
                     a_w: ArrayLike, alpha_w: ArrayLike) -> np.ndarray:
     """Length of the path of contact, mm."""
-    ra1, rb1, ra2, rb2 = (np.asarray(v, dtype=float) for v in (ra1, rb1, ra2, rb2))
+    ra1, rb1, ra2, rb2 = (v for v in (ra1, rb1, ra2, rb2))
     return (np.sqrt(ra1**2 - rb1**2) + np.sqrt(ra2**2 - rb2**2)
-            - np.asarray(a_w) * np.sin(alpha_w))
+            - a_w * np.sin(alpha_w))
 
 
 def half_thickness_angle(m: ArrayLike, z: ArrayLike, x: ArrayLike, alpha: ArrayLike,
                          thinning: ArrayLike = 0.0) -> np.ndarray:
     """Half the angular tooth thickness at the reference pitch circle, rad, after
     thinning the tooth by ``thinning`` mm on that circle."""
-    s = reference_tooth_thickness(m, x, alpha) - np.asarray(thinning)
+    s = reference_tooth_thickness(m, x, alpha) - thinning
     return s / (2 * pitch_radius(m, z))
 
 
@@ -94,18 +94,18 @@ def thickness_at(radius: ArrayLike, m: ArrayLike, z: ArrayLike, x: ArrayLike,
     """Tooth thickness (arc) at ``radius`` on the involute, mm."""
     psi = half_thickness_angle(m, z, x, alpha, thinning)
     rb = base_radius(m, z, alpha)
-    return 2 * np.asarray(radius) * (psi + inv(alpha) - inv(pressure_angle_at(radius, rb)))
+    return 2 * radius * (psi + inv(alpha) - inv(pressure_angle_at(radius, rb)))
 
 
 def span_teeth(z: ArrayLike, alpha: ArrayLike) -> np.ndarray:
     """Teeth spanned for the base tangent length: k = round(z a/180deg + 0.5)."""
-    return np.maximum(np.round(np.asarray(z) * np.asarray(alpha) / np.pi + 0.5), 1).astype(int)
+    return np.maximum(np.round(z * alpha / np.pi + 0.5), 1).astype(int)
 
 
 def span_length(m: ArrayLike, z: ArrayLike, k: ArrayLike, x: ArrayLike, alpha: ArrayLike,
                 thinning: ArrayLike = 0.0) -> np.ndarray:
     """Base tangent length over k teeth, W_k = m cos a [pi (k - 0.5) + z inv a]
     + 2 x m sin a, less the thinning seen along the base tangent (thinning cos a)."""
-    m = np.asarray(m, dtype=float)
-    return (m * np.cos(alpha) * (np.pi * (np.asarray(k) - 0.5) + np.asarray(z) * inv(alpha))
-            + 2 * np.asarray(x) * m * np.sin(alpha) - np.asarray(thinning) * np.cos(alpha))
+    m = m
+    return (m * np.cos(alpha) * (np.pi * (k - 0.5) + z * inv(alpha))
+            + 2 * x * m * np.sin(alpha) - thinning * np.cos(alpha))

@@ -56,7 +56,7 @@ def sweep(module_mm: ArrayLike, pressure_angle_deg: ArrayLike, pinion_teeth: Arr
     ra1, ra2 = sizes.tip_radius(m, z1, k, 0.0), sizes.tip_radius(m, z2, k, 0.0)
     lim1, lim2 = tip_limit_radius(rb1, a, alpha), tip_limit_radius(rb2, a, alpha)
     j = model_backlash(m, adeg)
-    low, high = recommended_range(m, a, alpha)
+    low, high, _ = recommended_range(m, a, alpha)
     small, large = np.minimum(z1, z2), np.maximum(z1, z2)
     undercut_z = undercut_limit_teeth(alpha, k, 0.0)
     return SweepResult(

@@ -81,7 +81,7 @@ def test_agma_cells_in_mm_circumferential():
 
 def test_recommended_prefers_the_module_table_and_never_extrapolates():
     a = math.radians(20)
-    assert tuple(float(v) for v in recommended_range(2.0, 60, a)) == (0.08, 0.13)
+    assert tuple(float(v) for v in recommended_range(2.0, 60, a)) == (0.08, 0.13, 1)
     d = design_pair(Module=0.3, PinionTeeth=20, GearTeeth=40, BacklashSource="Recommended")
     assert d.recommended_backlash is None
     assert d.backlash == pytest.approx(0.3 / 40)  # the model value, and a finding says so

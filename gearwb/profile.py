@@ -1,0 +1,223 @@
+"""The tooth outline of one wheel: involute flanks, the trochoidal root that the
+basic rack's tip fillet cuts, tip and root arcs. Plain numpy, no FreeCAD.
+
+Frame: wheel centre at the origin, one tooth centred on +X. One tooth is
+computed once; the others are its rotations (done on the curve data).
+
+How the 10 nm bound on the involute is met: each flank is a degree-5 B-spline
+made of quintic Hermite segments in the roll angle t (point, first and second
+derivative exact at every knot), with the segment count doubled until the
+deviation sampled at 24 parameters per segment is under FIT_TOLERANCE_MM
+(1 nm). The error of such a segment falls as h^6, so sampling between the
+knots sees it; the tests sample the built FreeCAD curves again, independently.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Iterator
+
+import numpy as np
+
+from .curves import MIRROR_X, Arc, BSpline, Fit, Segment, fit_quintic_hermite, rotation
+from .design import PairDesign, WheelDesign
+from .errors import GearGeometryError
+from .involute import inv
+
+FIT_TOLERANCE_MM = 1e-6
+_J = np.array([[0.0, -1.0], [1.0, 0.0]])  # a quarter turn
+
+
+@dataclass(frozen=True)
+class RackCutter:
+    """The basic rack in the generating position for one wheel, in its own
+    coordinates: u along the rolling line, v radially outward from it (mm)."""
+    pitch_radius: float
+    tip_height: float      # v of the rack tip line (cuts the root circle)
+    fillet_radius: float   # rho
+    fillet_centre_u: float
+    fillet_centre_v: float
+    pressure_angle: float
+
+    @property
+    def flank_tangency_height(self) -> float:
+        """v where the tip fillet meets the straight flank."""
+        return self.fillet_centre_v - self.fillet_radius * math.sin(self.pressure_angle)
+
+
+def rack_for(d: PairDesign, w: WheelDesign) -> RackCutter:
+    i = d.inputs
+    m, alpha, rho = i.module_mm, i.pressure_angle_rad, d.root_fillet_factor * i.module_mm
+    v_tip = (w.shift - i.dedendum_factor) * m
+    v_c = v_tip + rho
+    half_width = math.pi * m / 4 - (w.shift * m - v_c) * math.tan(alpha)
+    return RackCutter(w.pitch_radius, v_tip, rho, half_width - rho / math.cos(alpha), v_c, alpha)
+
+
+@dataclass(frozen=True)
+class ToothProfile:
+    """One tooth (centred on +X) and the space after it, counter-clockwise:
+    lower fillet, lower involute, tip arc, upper involute, upper fillet, root arc
+    (no root arc where the fillets of a full-round rack meet)."""
+    teeth: int
+    segments: tuple[Segment, ...]
+    involute_fit: Fit              # the upper involute as fitted, with its deviation
+    form_radius: float             # where the involute starts (mm)
+    undercut: bool                 # the fillet cuts into the involute
+
+    def wheel(self) -> Iterator[Segment]:
+        """Every segment of the wheel, tooth after tooth, counter-clockwise."""
+        for k in range(self.teeth):
+            turn = rotation(2 * math.pi * k / self.teeth)
+            for seg in self.segments:
+                yield seg.transformed(turn)
+
+
+def wheel_profile(d: PairDesign, w: WheelDesign) -> ToothProfile:
+    """The outline of wheel ``w`` of pair ``d``; GearGeometryError if it cannot be built."""
+    rack = rack_for(d, w)
+    base_point_angle = w.half_thickness_angle + float(inv(d.inputs.pressure_angle_rad))
+    thinning_turn = w.thinning / (2 * w.pitch_radius)
+    # the fillet is generated in the frame where the space it cuts is centred on +Y
+    to_tooth_frame = rotation(-(math.pi / 2 - math.pi / w.teeth) - thinning_turn)
+    fillet = _fillet_jet(rack, to_tooth_frame)
+    beta_root = -math.pi / 2
+    beta_flank = -rack.pressure_angle
+    involute = _involute_jet(w.base_radius, base_point_angle)
+
+    undercut = rack.flank_tangency_height < -w.pitch_radius * math.sin(rack.pressure_angle) ** 2
+    if undercut:
+        beta_flank = _fillet_meets_involute(fillet, beta_root, beta_flank, w.base_radius,
+                                            base_point_angle, w.name)
+    form_point = fillet(np.array([beta_flank]))[0][0]
+    form_radius = float(np.hypot(*form_point))
+    tip_angle = base_point_angle - float(inv(math.acos(w.base_radius / w.tip_radius)))
+    _check_buildable(w, form_radius, tip_angle)
+
+    t_form = _roll_angle(form_radius, w.base_radius)
+    t_tip = _roll_angle(w.tip_radius, w.base_radius)
+    inv_fit = fit_quintic_hermite(involute, t_form, t_tip, FIT_TOLERANCE_MM)
+    fil_fit = fit_quintic_hermite(fillet, beta_root, beta_flank, FIT_TOLERANCE_MM)
+    upper_involute = _pin_start(inv_fit.spline, form_point).reversed()  # tip -> form
+    upper_fillet = _pin_start(fil_fit.spline.reversed(), form_point)   # form -> root
+    _check_fillet_in_tooth(upper_fillet, w)
+
+    root_angle = float(math.atan2(upper_fillet.end[1], upper_fillet.end[0]))
+    space_angle = 2 * math.pi / w.teeth - 2 * root_angle
+    segments: list[Segment] = [
+        upper_fillet.reversed().transformed(MIRROR_X),   # lower fillet, root -> form
+        upper_involute.reversed().transformed(MIRROR_X),  # lower involute, form -> tip
+        Arc(np.zeros(2), w.tip_radius, -tip_angle, tip_angle),
+        upper_involute,
+        upper_fillet,
+    ]
+    if space_angle > 1e-12:
+        segments.append(Arc(np.zeros(2), w.root_radius, root_angle, root_angle + space_angle))
+    return ToothProfile(w.teeth, tuple(segments), inv_fit, form_radius, undercut)
+
+
+def _roll_angle(radius: float, base_radius: float) -> float:
+    return math.sqrt(max((radius / base_radius) ** 2 - 1, 0.0))
+
+
+def _involute_jet(base_radius: float, base_point_angle: float):
+    """The upper flank: the involute unwinding clockwise from the base point at
+    polar angle ``base_point_angle``, in its roll angle t."""
+    turn = rotation(base_point_angle) @ MIRROR_X
+
+    def jet(t):
+        c, s = np.cos(t), np.sin(t)
+        f = base_radius * np.stack([c + t * s, s - t * c], axis=1)
+        d1 = base_radius * np.stack([t * c, t * s], axis=1)
+        d2 = base_radius * np.stack([c - t * s, s + t * c], axis=1)
+        return f @ turn.T, d1 @ turn.T, d2 @ turn.T
+
+    return jet
+
+
+def _fillet_jet(rack: RackCutter, to_tooth_frame: np.ndarray):
+    """The trochoid that the rack's tip fillet cuts, in the fillet's normal angle
+    beta (-90 deg at the root, -alpha where the fillet meets the flank).
+
+    The wheel turns by phi while the rack moves -r phi; a fillet point cuts where
+    its normal passes through the pitch point, which gives
+    phi(beta) = (u_c - v_c cot beta) / r. That holds for the fillet centre on
+    either side of the rolling line, unlike a parametrisation in phi.
+    """
+    r, uc, vc, rho = rack.pitch_radius, rack.fillet_centre_u, rack.fillet_centre_v, rack.fillet_radius
+
+    def jet(beta):
+        sb, cb = np.sin(beta), np.cos(beta)
+        phi = (uc - vc * cb / sb) / r
+        dphi = vc / (sb * sb) / r
+        ddphi = -2 * vc * cb / (sb**3) / r
+        q = np.stack([vc * cb / sb + rho * cb, r + vc + rho * sb], axis=1)
+        dq = np.stack([-vc / (sb * sb) - rho * sb, rho * cb], axis=1)
+        ddq = np.stack([2 * vc * cb / sb**3 - rho * cb, -rho * sb], axis=1)
+        jq, jdq = q @ _J.T, dq @ _J.T
+        f = q
+        d1 = dq - dphi[:, None] * jq
+        d2 = ddq - ddphi[:, None] * jq - 2 * dphi[:, None] * jdq - (dphi**2)[:, None] * q
+        out = []
+        for v in (f, d1, d2):
+            out.append(_rotate_rows(v, -phi) @ to_tooth_frame.T)
+        return tuple(out)
+
+    return jet
+
+
+def _rotate_rows(v: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    c, s = np.cos(angle), np.sin(angle)
+    return np.stack([c * v[:, 0] - s * v[:, 1], s * v[:, 0] + c * v[:, 1]], axis=1)
+
+
+def _fillet_meets_involute(fillet, beta_root: float, beta_flank: float, base_radius: float,
+                           base_point_angle: float, name: str) -> float:
+    """Undercut: the fillet crosses the involute. Returns the fillet's beta at the
+    crossing that bounds the tooth, the first one up from the root."""
+    def excess(beta):
+        p = fillet(np.atleast_1d(beta))[0]
+        radius = np.hypot(p[:, 0], p[:, 1])
+        alpha_r = np.arccos(np.clip(base_radius / radius, -1, 1))
+        # > 0 where the fillet lies outside the involute (more tooth), < 0 where it cuts in
+        return np.where(radius >= base_radius,
+                        np.arctan2(p[:, 1], p[:, 0]) - (base_point_angle - inv(alpha_r)), -1.0)
+
+    betas = np.linspace(beta_root, beta_flank, 2001)
+    g = excess(betas)
+    crossing = np.nonzero((g[:-1] < 0) & (g[1:] >= 0))[0]
+    if len(crossing) == 0:
+        raise GearGeometryError(f"{name}: the undercut removes the whole involute flank; "
+                                "raise the profile shift or the number of teeth")
+    lo, hi = betas[crossing[0]], betas[crossing[0] + 1]
+    for _ in range(80):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if excess(mid)[0] < 0 else (lo, mid)
+    return (lo + hi) / 2
+
+
+def _check_buildable(w: WheelDesign, form_radius: float, tip_angle: float) -> None:
+    if tip_angle <= 0:
+        raise GearGeometryError(f"{w.name}: the teeth come to a point below the tip circle "
+                                f"(tip thickness {w.tip_thickness:.4f} mm); reduce the profile "
+                                "shift or the addendum")
+    if form_radius >= w.tip_radius:
+        raise GearGeometryError(f"{w.name}: the root fillet reaches the tip circle "
+                                f"({form_radius:.4f} >= {w.tip_radius:.4f} mm): no involute flank "
+                                "is left")
+
+
+def _check_fillet_in_tooth(upper_fillet: BSpline, w: WheelDesign) -> None:
+    angles = np.arctan2(upper_fillet.poles[:, 1], upper_fillet.poles[:, 0])
+    # a full-round rack puts the root point on the space centre line itself
+    if np.any(angles <= 0) or np.any(angles > math.pi / w.teeth + 1e-12):
+        raise GearGeometryError(f"{w.name}: the root fillets cross the tooth or the space "
+                                "centre line; the outline would cut itself")
+
+
+def _pin_start(spline: BSpline, point: np.ndarray) -> BSpline:
+    """The same spline with its first pole exactly at ``point`` (so neighbouring
+    segments share their end point bit for bit; the move is below the fit tolerance)."""
+    poles = spline.poles.copy()
+    poles[0] = point
+    return BSpline(spline.degree, poles, spline.knots, spline.mults)

@@ -1,0 +1,90 @@
+"""Every gearwb benchmark, printed as a table. Not a test: it measures, it does
+not judge. Run it with ``bash run.sh bench`` (FreeCAD's Python)."""
+from __future__ import annotations
+
+import os
+import platform
+import sys
+import time
+from typing import Callable
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)
+for _d in ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib"):
+    if os.path.isdir(_d):
+        sys.path.append(_d)
+
+
+def best_of(fn: Callable[[], object], repeat: int = 5, number: int = 1) -> float:
+    """Best wall time of one call, seconds."""
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        for _ in range(number):
+            fn()
+        best = min(best, (time.perf_counter() - t0) / number)
+    return best
+
+
+def bench_design() -> list[tuple[str, str]]:
+    import numpy as np
+    from gearwb import design_pair
+    from gearwb.sweep import sweep
+
+    one = best_of(lambda: design_pair(Module=2, PinionTeeth=20, GearTeeth=40), 7, 200)
+    m, a, z1, z2 = np.meshgrid([0.5, 1, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10, 12, 16, 20, 25],
+                               np.linspace(14.5, 30, 12), np.arange(8, 48), np.arange(12, 212, 2),
+                               indexing="ij")
+    t = best_of(lambda: sweep(m, a, z1, z2), 5)
+    return [("design evaluation, one pair", f"{one * 1e6:.0f} us"),
+            (f"vectorized sweep, {m.size:,} designs", f"{t * 1e3:.0f} ms = {m.size / t:,.0f} designs/s")]
+
+
+def bench_sketch() -> list[tuple[str, str]]:
+    import FreeCAD as App
+    from gearwb import design_pair
+    from gearwb.profile import wheel_profile
+    from gearwb.sketch import write_wheel_sketch
+
+    rows = []
+    doc = App.newDocument("bench_sketch")
+    for z in (20, 100, 400):
+        d = design_pair(PinionTeeth=z)
+        sk = doc.addObject("Sketcher::SketchObject", f"S{z}")
+        profile_s = best_of(lambda: wheel_profile(d, d.pinion), 5)
+
+        def build():
+            write_wheel_sketch(sk, d, d.pinion)
+            sk.touch()
+            doc.recompute()
+
+        t = best_of(build, 3)
+        rows.append((f"sketch build + recompute, z = {z}",
+                     f"{t * 1e3:.1f} ms ({t / z * 1e3:.2f} ms/tooth; profile math {profile_s * 1e3:.1f} ms)"))
+    App.closeDocument(doc.Name)
+    return rows
+
+
+BENCHES = [bench_design, bench_sketch]
+
+
+def main() -> int:
+    print(f"gearwb benchmarks on {platform.node()}: {platform.processor() or platform.machine()}, "
+          f"{os.cpu_count()} cores, Python {platform.python_version()}")
+    try:
+        import FreeCAD
+
+        print("FreeCAD " + ".".join(FreeCAD.Version()[:3]))
+    except ImportError:
+        pass
+    rows = []
+    for bench in BENCHES:
+        rows += bench()
+    width = max(len(r[0]) for r in rows)
+    for name, value in rows:
+        print(f"{name:<{width}}  {value}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

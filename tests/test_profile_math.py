@@ -1,0 +1,83 @@
+"""The tooth outline as plain numpy data (no FreeCAD): continuity, tangency,
+the fit bound and the conditions that make an outline unbuildable."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from gearwb import GearGeometryError, design_pair
+from gearwb.curves import Arc, BSpline, rotation
+from gearwb.profile import FIT_TOLERANCE_MM, wheel_profile
+
+
+def outline(**inputs):
+    d = design_pair(**inputs)
+    return d, d.pinion, wheel_profile(d, d.pinion)
+
+
+@pytest.mark.parametrize("inputs", [{}, {"PinionTeeth": 8}, {"PinionProfileShift": 0.8},
+                                    {"RootFilletFactor": 0}, {"PressureAngle": 25},
+                                    {"BacklashSource": "Custom", "CustomBacklash": 0.4}])
+def test_outline_is_closed_end_to_end(inputs):
+    _, w, p = outline(**inputs)
+    segs = p.segments
+    nxt = segs[0].transformed(rotation(2 * math.pi / w.teeth))
+    ends = [s.end for s in segs]
+    starts = [s.start for s in segs[1:]] + [nxt.start]
+    assert max(np.linalg.norm(a - b) for a, b in zip(ends, starts)) < 1e-12
+
+
+def tangent(spline: BSpline, at_end: bool) -> np.ndarray:
+    p = spline.poles
+    v = p[-1] - p[-2] if at_end else p[1] - p[0]
+    return v / np.linalg.norm(v)
+
+
+def test_fillet_meets_involute_tangentially_without_undercut():
+    _, _, p = outline()
+    assert not p.undercut
+    involute, fillet = p.segments[3], p.segments[4]
+    assert np.dot(tangent(involute, True), tangent(fillet, False)) == pytest.approx(1, abs=1e-12)
+
+
+def test_undercut_meets_at_a_corner():
+    _, _, p = outline(PinionTeeth=8)
+    assert p.undercut
+    involute, fillet = p.segments[3], p.segments[4]
+    assert np.dot(tangent(involute, True), tangent(fillet, False)) < 0.99
+
+
+def test_fillet_meets_root_arc_tangentially():
+    _, w, p = outline()
+    fillet, root = p.segments[4], p.segments[5]
+    assert isinstance(root, Arc) and root.radius == w.root_radius
+    radial = fillet.end / np.linalg.norm(fillet.end)
+    assert abs(np.dot(tangent(fillet, True), radial)) < 1e-9
+
+
+def test_full_round_rack_leaves_no_root_arc():
+    from gearwb.inputs import max_root_fillet_factor
+
+    rho = max_root_fillet_factor(math.radians(20), 1.25)
+    _, _, p = outline(RootFilletFactor=rho, BacklashSource="None")
+    assert len(p.segments) == 5
+
+
+def test_fit_tolerance_reported_by_the_fit():
+    for z in (6, 20, 400):
+        _, _, p = outline(PinionTeeth=z, GearProfileShift=0.5)
+        assert p.involute_fit.max_deviation_mm <= FIT_TOLERANCE_MM
+
+
+def test_pointed_teeth_cannot_be_built():
+    with pytest.raises(GearGeometryError, match="point"):
+        outline(PinionTeeth=8, PinionProfileShift=1.2)
+
+
+def test_profile_shift_moves_the_form_and_root():
+    _, w0, p0 = outline()
+    _, w1, p1 = outline(PinionProfileShift=0.5)
+    assert w1.root_radius - w0.root_radius == pytest.approx(1.0)
+    assert p1.form_radius > p0.form_radius
