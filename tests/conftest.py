@@ -26,5 +26,14 @@ def App():
 @pytest.fixture
 def doc(App):
     d = App.newDocument("gearwb_test")
+    name = d.Name
     yield d
-    App.closeDocument(d.Name)
+    if name in App.listDocuments():  # a test may have closed it to reopen its file
+        App.closeDocument(name)
+
+
+def reopen(App, doc, path):
+    """Save ``doc`` to ``path``, close it, open the file again: a real round trip."""
+    doc.saveAs(str(path))
+    App.closeDocument(doc.Name)
+    return App.openDocument(str(path))

@@ -1,0 +1,62 @@
+"""The pair in the GUI: its tree icon from Status, its children under it."""
+from __future__ import annotations
+
+import os
+from typing import Any
+
+ICON_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "icons")
+ICONS = {"OK": "SpurGearPair.svg", "Warning": "SpurGearPair-warning.svg",
+         "Error": "SpurGearPair-error.svg"}
+SOLID_COLOURS = {"Pinion": (0.24, 0.52, 0.78), "Gear": (0.90, 0.64, 0.22)}
+
+
+def icon_path(name: str) -> str:
+    return os.path.join(ICON_DIR, name)
+
+
+def style_solid(solid: Any, wheel: str) -> None:
+    solid.ViewObject.ShapeColor = SOLID_COLOURS[wheel]
+
+
+class ViewProviderSpurGearPair:
+    def __init__(self, vobj: Any) -> None:
+        vobj.Proxy = self
+
+    def attach(self, vobj: Any) -> None:
+        self.Object = vobj.Object
+
+    def getIcon(self) -> str:
+        status = getattr(getattr(self, "Object", None), "Status", "OK")
+        # an invalid pair (bad input) keeps its last geometry but shows the error
+        return icon_path(ICONS.get(status, ICONS["OK"]))
+
+    def claimChildren(self) -> list[Any]:
+        obj = self.Object
+        out = []
+        for role in ("Pinion", "Gear"):
+            solid, sketch = getattr(obj, f"{role}Solid", None), getattr(obj, f"{role}Sketch", None)
+            # an extrusion shows its sketch under itself
+            out.append(solid if solid is not None else sketch)
+        return [o for o in out if o is not None]
+
+    def onDelete(self, vobj: Any, subelements: Any) -> bool:
+        obj = vobj.Object
+        doc = obj.Document
+        for name in ("PinionSolid", "GearSolid", "PinionSketch", "GearSketch"):
+            child = getattr(obj, name, None)
+            if child is not None:
+                setattr(obj, name, None)
+                doc.removeObject(child.Name)
+        return True
+
+    def dumps(self) -> None:
+        return None
+
+    def loads(self, state: Any) -> None:
+        return None
+
+    def __getstate__(self) -> None:
+        return None
+
+    def __setstate__(self, state: Any) -> None:
+        return None
