@@ -24,7 +24,15 @@ need_packages() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}" >&2
 }
 
-headless() { need_packages freecad-python3 python3-numpy; }
+headless() {
+  need_packages freecad-python3 python3-numpy
+  # FreeCAD's modules (FreeCAD.so, Part.so) live outside Python's own path
+  local so
+  so=$(dpkg-query -L $(dpkg-query -W -f='${Package}\n' 'libfreecad-python3*' 2>/dev/null) 2>/dev/null \
+       | grep -m1 '/FreeCAD\.so$' || true)
+  [ -n "$so" ] && export PYTHONPATH="$PYTHONPATH:$(dirname "$so")"
+  return 0
+}
 
 cmd=${1:-help}
 shift || true

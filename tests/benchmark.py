@@ -1,5 +1,6 @@
 """Every gearwb benchmark, printed as a table. Not a test: it measures, it does
-not judge. Run it with ``bash run.sh bench`` (FreeCAD's Python)."""
+not judge. Run it with ``bash run.sh bench``, which puts gearwb and FreeCAD on
+the path."""
 from __future__ import annotations
 
 import os
@@ -7,12 +8,6 @@ import platform
 import sys
 import time
 from typing import Callable
-
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, ROOT)
-for _d in ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib"):
-    if os.path.isdir(_d):
-        sys.path.append(_d)
 
 
 def best_of(fn: Callable[[], object], repeat: int = 5, number: int = 1) -> float:
@@ -65,7 +60,32 @@ def bench_sketch() -> list[tuple[str, str]]:
     return rows
 
 
-BENCHES = [bench_design, bench_sketch]
+def bench_pair() -> list[tuple[str, str]]:
+    import FreeCAD as App
+    from gearwb import make_spur_gear_pair
+
+    rows = []
+    for z1, z2 in ((20, 40), (20, 100), (40, 400)):
+        doc = App.newDocument("bench_pair")
+        pair = make_spur_gear_pair(doc, PinionTeeth=z1, GearTeeth=z2)
+        angles = iter([20.5, 20.0] * 10)
+
+        def change_and_recompute():
+            pair.PressureAngle = next(angles)
+            doc.recompute()
+
+        t = best_of(change_and_recompute, 5)
+        pair.MakeSolids = False
+        doc.recompute()
+        t_sketches = best_of(change_and_recompute, 5)
+        rows.append((f"pair recompute after an input change, {z1}/{z2}",
+                     f"{t * 1e3:.0f} ms with solids, {t_sketches * 1e3:.0f} ms sketches only "
+                     f"({t / (z1 + z2) * 1e3:.2f} ms/tooth)"))
+        App.closeDocument(doc.Name)
+    return rows
+
+
+BENCHES = [bench_design, bench_sketch, bench_pair]
 
 
 def main() -> int:
