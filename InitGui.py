@@ -1,5 +1,6 @@
 # gearwb workbench. FreeCAD exec's this file (no __file__, top-level names are not
-# visible in the methods), so everything is imported inside the methods.
+# visible in the methods), so everything is imported inside the methods, and the
+# gear math (numpy) only when the workbench is activated.
 import FreeCADGui
 
 
@@ -8,18 +9,20 @@ class GearPairWorkbench(FreeCADGui.Workbench):
     ToolTip = "Checked, parametric spur gear pairs"
 
     def __init__(self):
+        import importlib.util
         import os
-        import gearwb
 
-        self.__class__.Icon = os.path.join(os.path.dirname(gearwb.__file__), "..", "icons",
-                                           "gearwb.svg")
+        # find_spec locates the package without running it
+        package = os.path.dirname(importlib.util.find_spec("gearwb").origin)
+        self.__class__.Icon = os.path.join(os.path.dirname(package), "icons", "gearwb.svg")
 
     def Initialize(self):
-        from gearwb import gui_commands
+        from gearwb import gui_commands, preferences_page
 
         gui_commands.register()
         self.appendToolbar("Gear Pair", gui_commands.COMMANDS)
         self.appendMenu("&Gear Pair", gui_commands.COMMANDS)
+        preferences_page.register()
 
     def Activated(self):
         pass

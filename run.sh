@@ -5,6 +5,7 @@
 #   bash run.sh test [pytest args]                     the whole test suite
 #   bash run.sh bench                                  every benchmark, as a table
 #   bash run.sh table2 [pinion gear]                   the paper's Table 2
+#   bash run.sh screenshots                            regenerate the README's screenshots
 #   bash run.sh install | uninstall                    link the workbench into FreeCAD's Mod folder
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -44,11 +45,15 @@ case "$cmd" in
     exec "$PY" -m gearwb build "$@" ;;
   test)
     headless
-    need_packages python3-pytest python3-hypothesis
+    need_packages python3-pytest python3-hypothesis freecad xvfb xauth
     exec "$PY" -m pytest -q -p no:cacheprovider tests "$@" ;;
   bench)
     headless
     exec "$PY" tests/benchmark.py "$@" ;;
+  screenshots)
+    headless
+    need_packages freecad xvfb xauth
+    exec "$PY" tests/gui_run.py ;;
   table2)
     need_packages python3-numpy
     exec "$PY" -m gearwb table2 "$@" ;;
@@ -56,5 +61,5 @@ case "$cmd" in
     headless
     exec "$PY" -m gearwb "$cmd" "$@" ;;
   *)
-    sed -n '2,8p' "$0"; exit 2 ;;
+    sed -n '2,9p' "$0"; exit 2 ;;
 esac

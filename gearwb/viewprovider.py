@@ -39,6 +39,29 @@ class ViewProviderSpurGearPair:
             out.append(solid if solid is not None else sketch)
         return [o for o in out if o is not None]
 
+    def doubleClicked(self, vobj: Any) -> bool:
+        import FreeCADGui as Gui
+
+        Gui.ActiveDocument.setEdit(vobj.Object.Name, 0)
+        return True
+
+    def setEdit(self, vobj: Any, mode: int = 0) -> bool:
+        if mode != 0:
+            return False
+        import FreeCADGui as Gui
+
+        from .taskpanel import SpurGearPairTaskPanel
+
+        Gui.Control.showDialog(SpurGearPairTaskPanel(pair=vobj.Object))
+        return True
+
+    def unsetEdit(self, vobj: Any, mode: int = 0) -> bool:
+        import FreeCADGui as Gui
+
+        if Gui.Control.activeDialog():
+            Gui.Control.closeDialog()
+        return True
+
     def onDelete(self, vobj: Any, subelements: Any) -> bool:
         obj = vobj.Object
         doc = obj.Document

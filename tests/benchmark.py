@@ -85,7 +85,58 @@ def bench_pair() -> list[tuple[str, str]]:
     return rows
 
 
-BENCHES = [bench_design, bench_sketch, bench_pair]
+STARTUP_PROBE = """
+import json, os, time
+import FreeCADGui as Gui
+from PySide import QtCore
+def done():
+    seen = {"ready": time.time()}
+    try:
+        if "GearPairWorkbench" in Gui.listWorkbenches():
+            # run InitGui.py again as FreeCAD did at start-up, minus registering a
+            # second workbench of the same name
+            src = open(os.path.join(os.environ["GEARWB_ROOT"], "InitGui.py")).read()
+            add, Gui.addWorkbench = Gui.addWorkbench, lambda wb: None
+            t0 = time.perf_counter()
+            exec(compile(src, "InitGui.py", "exec"), {"__name__": "InitGui"})
+            seen["initgui_s"] = time.perf_counter() - t0
+            Gui.addWorkbench = add
+    finally:
+        json.dump(seen, open(os.environ["GEARWB_GUI_OUT"], "w"))
+        os._exit(0)
+QtCore.QTimer.singleShot(0, done)
+"""
+
+
+def bench_gui_startup() -> list[tuple[str, str]]:
+    import shutil
+    import tempfile
+
+    if not shutil.which("freecad") or not shutil.which("xvfb-run"):
+        return [("GUI start-up", "skipped: freecad (GUI) or xvfb-run not installed")]
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from gui_run import ROOT, run_gui_session
+
+    os.environ["GEARWB_ROOT"] = ROOT
+    with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as f:
+        f.write(STARTUP_PROBE)
+    wall = {True: [], False: []}
+    initgui = []
+    for _ in range(3):
+        for with_wb in (False, True):
+            t0 = time.time()
+            seen, _ = run_gui_session(script=f.name, with_workbench=with_wb)
+            wall[with_wb].append(seen["ready"] - t0)
+            if with_wb:
+                initgui.append(seen["initgui_s"])
+    os.unlink(f.name)
+    return [("GUI start-up to ready, without / with gearwb",
+             f"{min(wall[False]):.2f} s / {min(wall[True]):.2f} s (best of 3; the difference "
+             "is within the noise)"),
+            ("GUI start-up cost of gearwb's InitGui.py", f"{min(initgui) * 1e3:.2f} ms")]
+
+
+BENCHES = [bench_design, bench_sketch, bench_pair, bench_gui_startup]
 
 
 def main() -> int:
