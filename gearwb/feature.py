@@ -181,7 +181,7 @@ class SpurGearPair:
         except GearError as e:
             self._flag(obj, d.findings + (Finding(Level.ERROR, "geometry", str(e)),))
             raise
-        self._flag(obj, d.findings)
+        self._flag(obj, d.findings + mesh_check_findings(obj))
         self._build(obj, d, profiles)
 
     def _build(self, obj: Any, d: PairDesign, profiles: list[ToothProfile]) -> None:
@@ -208,8 +208,6 @@ class SpurGearPair:
         if lines != getattr(self, "_reported", None):
             _report(obj.Label, findings)
             self._reported = lines
-        if App.GuiUp and getattr(obj, "ViewObject", None) is not None:
-            obj.ViewObject.signalChangeIcon()
 
     def onChanged(self, obj: Any, prop: str) -> None:
         if prop == "MakeSolids" and _is_child(getattr(obj, "PinionSketch", None), obj) \
@@ -236,6 +234,23 @@ class SpurGearPair:
 
     def __setstate__(self, state: Any) -> None:
         return None
+
+
+def mesh_check_key(obj: Any) -> str:
+    """What a mesh check was run for: the inputs, as text."""
+    return repr(sorted(read_inputs(obj).as_properties().items()))
+
+
+def mesh_check_findings(obj: Any) -> tuple[Finding, ...]:
+    """An error finding while the last mesh check, run for these very inputs,
+    found the wheels overlapping; nothing once the inputs have changed."""
+    lines = list(getattr(obj, "MeshCheck", []) or [])
+    if len(lines) < 3 or lines[0] != f"inputs: {mesh_check_key(obj)}":
+        return ()
+    if lines[1] != "overlap: yes":
+        return ()
+    return (Finding(Level.ERROR, "overlap", "the kinematic mesh check found the wheels "
+                    "overlapping: " + "; ".join(lines[2:])),)
 
 
 def wheel_placements(pair: Any, d: PairDesign) -> tuple[Any, Any]:

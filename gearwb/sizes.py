@@ -59,7 +59,9 @@ def working_pressure_angle(m: ArrayLike, z1: ArrayLike, z2: ArrayLike, x1: Array
         aw = aw - step
         if np.all(np.abs(step) < 1e-15):
             break
-    return np.where(meshes, aw, np.nan)
+    # no shift and no backlash to make: the standard mesh, exactly
+    standard = (np.asarray(x1) + np.asarray(x2) == 0) & (np.asarray(backlash_t) == 0)
+    return np.where(meshes, np.where(standard, alpha, aw), np.nan)
 
 
 def working_centre_distance(a: ArrayLike, alpha: ArrayLike, alpha_w: ArrayLike) -> np.ndarray:

@@ -24,6 +24,12 @@ class ViewProviderSpurGearPair:
 
     def attach(self, vobj: Any) -> None:
         self.Object = vobj.Object
+        self.ViewObject = vobj
+
+    def updateData(self, obj: Any, prop: str) -> None:
+        # the tree asks for the icon once; a new Status must tell it to ask again
+        if prop == "Status":
+            self.ViewObject.signalChangeIcon()
 
     def getIcon(self) -> str:
         status = getattr(getattr(self, "Object", None), "Status", "OK")
