@@ -24,3 +24,7 @@ class GearInputError(GearError, ValueError):
 class GearGeometryError(GearError):
     """The inputs are valid one by one, but the tooth outline cannot be built
     (pointed teeth, flanks cut away by undercut, ...)."""
+
+
+class GearExportError(GearError):
+    """A file could not be written where and as asked (exists, unwritable, ...)."""

@@ -7,9 +7,15 @@ import FreeCADGui as Gui
 from .viewprovider import icon_path
 
 QT_TRANSLATE_NOOP = App.Qt.QT_TRANSLATE_NOOP
+translate = App.Qt.translate
 SPUR_GEAR_PAIR = "GearWB_SpurGearPair"
-COMMANDS = [SPUR_GEAR_PAIR]
+CHECK_MESH = "GearWB_CheckMesh"
+ANIMATE = "GearWB_Animate"
+EXPORT = "GearWB_Export"
+COMMANDS = [SPUR_GEAR_PAIR, CHECK_MESH, ANIMATE, EXPORT]
 SHORTCUT = "G, P"
+ANIMATION_STEP_DEG = 1.0   # of the pinion, per frame
+ANIMATION_FRAME_MS = 40
 
 
 class SpurGearPairCommand:
@@ -36,6 +42,164 @@ class SpurGearPairCommand:
         Gui.Control.showDialog(SpurGearPairTaskPanel(doc=App.ActiveDocument))
 
 
+def selected_pair():
+    """The pair selected (or holding a selected child), else the document's only pair."""
+    from .feature import is_gear_pair
+
+    for obj in Gui.Selection.getSelection():
+        for candidate in [obj] + list(obj.InList) + [o for p in obj.InList for o in p.InList]:
+            if is_gear_pair(candidate):
+                return candidate
+    doc = App.ActiveDocument
+    pairs = [o for o in (doc.Objects if doc else []) if is_gear_pair(o)]
+    return pairs[0] if len(pairs) == 1 else None
+
+
+class _OnPair:
+    def IsActive(self) -> bool:
+        return selected_pair() is not None
+
+
+class CheckMeshCommand(_OnPair):
+    def GetResources(self) -> dict:
+        return {"Pixmap": icon_path("SpurGearPair.svg"),
+                "MenuText": QT_TRANSLATE_NOOP("GearWB_CheckMesh", "Check mesh"),
+                "ToolTip": QT_TRANSLATE_NOOP(
+                    "GearWB_CheckMesh", "Turn the pair through a mesh cycle and measure backlash, "
+                    "clearance, transmission error and contact on the built profiles")}
+
+    def Activated(self) -> None:
+        import os
+        import tempfile
+
+        from PySide import QtCore, QtGui
+
+        from .mesh_check import check_mesh, record_on_pair
+        from .mesh_plot import plot_mesh_check
+
+        pair = selected_pair()
+        QtGui.QApplication.setOverrideCursor(QtCore.Qt.WaitCursor)
+        try:
+            check = check_mesh(pair)
+            record_on_pair(pair, check)
+            plot = plot_mesh_check(check, os.path.join(tempfile.mkdtemp(), "mesh-check.png"),
+                                   f"{pair.Label}: {pair.PinionTeeth} / {pair.GearTeeth}")
+        finally:
+            QtGui.QApplication.restoreOverrideCursor()
+        for line in check.summary():
+            App.Console.PrintMessage(f"{pair.Label}: mesh check: {line}\n")
+        show_mesh_check(check, plot)
+
+
+def show_mesh_check(check, plot_path: str) -> None:
+    from PySide import QtGui
+
+    dialog = QtGui.QDialog(Gui.getMainWindow())
+    dialog.setObjectName("GearWbMeshCheck")
+    dialog.setWindowTitle(translate("GearWB", "Mesh check"))
+    layout = QtGui.QVBoxLayout(dialog)
+    picture = QtGui.QLabel()
+    picture.setPixmap(QtGui.QPixmap(plot_path))
+    layout.addWidget(picture)
+    text = QtGui.QLabel("<br>".join(check.summary()))
+    text.setObjectName("summary")
+    layout.addWidget(text)
+    buttons = QtGui.QDialogButtonBox(QtGui.QDialogButtonBox.Close)
+    buttons.rejected.connect(dialog.close)
+    layout.addWidget(buttons)
+    dialog.show()
+
+
+class AnimateCommand(_OnPair):
+    """Turns the pair's solids (or sketches) at the exact ratio; again to stop.
+    Only the view moves: the document is restored when it stops."""
+
+    def __init__(self) -> None:
+        self.timer = None
+        self.start = {}
+
+    def GetResources(self) -> dict:
+        return {"Pixmap": icon_path("SpurGearPair.svg"),
+                "MenuText": QT_TRANSLATE_NOOP("GearWB_Animate", "Animate mesh"),
+                "ToolTip": QT_TRANSLATE_NOOP("GearWB_Animate",
+                                             "Turn the meshed pair at its ratio; run again to stop")}
+
+    def Activated(self) -> None:
+        from PySide import QtCore
+
+        if self.timer is not None:
+            self.stop()
+            return
+        pair = selected_pair()
+        wheels = []
+        for role, sense in (("Pinion", 1.0), ("Gear", -pair.PinionTeeth / pair.GearTeeth)):
+            obj = getattr(pair, f"{role}Solid") or getattr(pair, f"{role}Sketch")
+            centre = pair.Placement.multVec(
+                App.Vector(pair.CentreDistance.Value if role == "Gear" else 0, 0, 0))
+            wheels.append((obj, centre, sense))
+        self.start = {obj.Name: (obj, obj.Placement) for obj, _, _ in wheels}
+        axis = pair.Placement.Rotation.multVec(App.Vector(0, 0, 1))
+        self.frame = 0
+
+        def tick():
+            self.frame += 1
+            for obj, centre, sense in wheels:
+                base = self.start[obj.Name][1]
+                turn = App.Placement(App.Vector(), App.Rotation(axis, sense * ANIMATION_STEP_DEG * self.frame),
+                                     centre)
+                obj.Placement = turn.multiply(base)
+
+        self.timer = QtCore.QTimer()
+        self.timer.timeout.connect(tick)
+        self.timer.start(ANIMATION_FRAME_MS)
+
+    def stop(self) -> None:
+        self.timer.stop()
+        self.timer = None
+        for obj, placement in self.start.values():
+            obj.Placement = placement
+            obj.purgeTouched()
+        self.start = {}
+
+
+class ExportCommand(_OnPair):
+    def GetResources(self) -> dict:
+        return {"Pixmap": icon_path("SpurGearPair.svg"),
+                "MenuText": QT_TRANSLATE_NOOP("GearWB_Export", "Export pair..."),
+                "ToolTip": QT_TRANSLATE_NOOP(
+                    "GearWB_Export", "Write parameters (JSON, equations), point lists, STEP, DXF "
+                    "and SVG of the pair into a folder")}
+
+    def Activated(self) -> None:
+        from PySide import QtGui
+
+        from .errors import GearExportError
+        from .exports import export_all
+
+        pair = selected_pair()
+        folder = QtGui.QFileDialog.getExistingDirectory(Gui.getMainWindow(),
+                                                        translate("GearWB", "Export the pair into"))
+        if not folder:
+            return
+        try:
+            written = export_all(pair, folder)
+        except GearExportError as first:
+            answer = QtGui.QMessageBox.question(
+                Gui.getMainWindow(), translate("GearWB", "Replace files?"),
+                f"{first}\n\n" + translate("GearWB", "Replace the gearwb files in this folder?"))
+            if answer != QtGui.QMessageBox.Yes:
+                return
+            try:
+                written = export_all(pair, folder, overwrite=True)
+            except GearExportError as e:
+                QtGui.QMessageBox.warning(Gui.getMainWindow(), translate("GearWB", "Export"), str(e))
+                return
+        for what, path in written.items():
+            App.Console.PrintMessage(f"{pair.Label}: wrote {what}: {path}\n")
+
+
 def register() -> None:
-    if SPUR_GEAR_PAIR not in Gui.listCommands():
-        Gui.addCommand(SPUR_GEAR_PAIR, SpurGearPairCommand())
+    for name, command in ((SPUR_GEAR_PAIR, SpurGearPairCommand), (CHECK_MESH, CheckMeshCommand),
+                          (ANIMATE, AnimateCommand), (EXPORT, ExportCommand)):
+        if name not in Gui.listCommands():
+            Gui.addCommand(name, command())

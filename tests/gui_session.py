@@ -167,6 +167,42 @@ def session():
     seen["tree_icon_after_edit"] = nearest_icon(item, icons)
     seen["undo_names_after_edit"] = list(doc.UndoNames)
 
+    # mesh check, animation and export on the selected pair
+    Gui.Selection.clearSelection()
+    Gui.Selection.addSelection(pair)
+    seen["pair_commands_active"] = [Gui.Command.get(c).isActive() for c in
+                                    (gui_commands.CHECK_MESH, gui_commands.ANIMATE, gui_commands.EXPORT)]
+    Gui.runCommand(gui_commands.CHECK_MESH)
+    wait(300)
+    dialog = mw().findChild(QtGui.QDialog, "GearWbMeshCheck")
+    seen["mesh_dialog"] = dialog.findChild(QtGui.QLabel, "summary").text() if dialog else None
+    seen["mesh_plot_width"] = dialog.findChildren(QtGui.QLabel)[0].pixmap().width() if dialog else 0
+    if dialog:
+        dialog.close()
+    seen["mesh_check_property"] = list(pair.MeshCheck)
+    start = pair.PinionSolid.Placement.Rotation.Angle
+    Gui.runCommand(gui_commands.ANIMATE)
+    wait(500)
+    seen["animation_turned_deg"] = abs(pair.PinionSolid.Placement.Rotation.Angle - start) * 57.2958
+    if SHOTS:
+        Gui.activeDocument().activeView().saveImage(os.path.join(SHOTS, "pair-animating.png"), 800, 560, "White")
+    Gui.runCommand(gui_commands.ANIMATE)
+    wait(100)
+    seen["animation_restored"] = abs(pair.PinionSolid.Placement.Rotation.Angle - start) < 1e-12
+    seen["states_after_animation"] = sorted({tuple(o.State) for o in doc.Objects})
+    export_dir = os.path.join(os.path.dirname(OUT), "export")
+    os.makedirs(export_dir)
+    QtGui.QFileDialog.getExistingDirectory = staticmethod(lambda *a, **k: export_dir)
+    asked = []
+    QtGui.QMessageBox.question = staticmethod(lambda *a, **k: asked.append(a[2]) or QtGui.QMessageBox.Yes)
+    Gui.runCommand(gui_commands.EXPORT)
+    seen["exported"] = sorted(os.listdir(export_dir))
+    first = os.path.getmtime(os.path.join(export_dir, "gear_pair.json"))
+    wait(50)
+    Gui.runCommand(gui_commands.EXPORT)
+    seen["export_asked_to_replace"] = asked
+    seen["export_replaced"] = os.path.getmtime(os.path.join(export_dir, "gear_pair.json")) >= first
+
     # cancel leaves the document untouched
     count = len(doc.Objects)
     Gui.runCommand(gui_commands.SPUR_GEAR_PAIR)

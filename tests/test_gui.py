@@ -29,7 +29,7 @@ def test_session_ran_without_tracebacks(gui):
 def test_workbench_toolbar_and_command(gui):
     seen, _, _ = gui
     assert seen["workbench_listed"]
-    assert seen["toolbar"] == ["Spur Gear Pair"]
+    assert seen["toolbar"] == ["Spur Gear Pair", "Check mesh", "Animate mesh", "Export pair..."]
     info = seen["info"]
     assert info["menuText"] == "Spur Gear Pair" and info["toolTip"] and info["statusTip"]
     assert info["pixmap"].endswith("SpurGearPair.svg")
@@ -99,3 +99,21 @@ def test_screenshots_saved(gui):
             assert f.read(8) == b"\x89PNG\r\n\x1a\n", name
         # a blank image of that size packs to a few kB; a drawn one does not
         assert os.path.getsize(path) > 10000, name
+
+
+def test_mesh_check_animation_and_export_commands(gui):
+    seen, _, _ = gui
+    assert seen["pair_commands_active"] == [True, True, True]
+    assert "backlash over the cycle" in seen["mesh_dialog"]
+    assert seen["mesh_plot_width"] > 300
+    lines = seen["mesh_check_property"]
+    assert lines[0].startswith("inputs: ") and lines[1] == "overlap: no"
+    # the clean pair: recommended backlash 0.105 mm measured at every step
+    assert "0.105000-0.105000 mm" in lines[2]
+    assert seen["animation_turned_deg"] > 3
+    assert seen["animation_restored"] and seen["states_after_animation"] == [["Up-to-date"]]
+    assert seen["exported"] == sorted(["gear_pair.json", "gear_pair_equations.txt", "gear_pair.dxf",
+                                       "gear_pair.svg", "pinion_points.txt", "gear_points.txt",
+                                       "gear_pair.step"])
+    assert len(seen["export_asked_to_replace"]) == 1 and "exists" in seen["export_asked_to_replace"][0]
+    assert seen["export_replaced"]

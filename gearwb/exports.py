@@ -1,0 +1,216 @@
+"""Exports for other CAD tools: the parameters (SolidWorks-style equations and
+JSON), the tooth profiles as point lists, STEP of the placed pair, DXF and SVG
+of the two outlines. Each writes exactly the file it is given and nothing
+else; an existing file is replaced only with ``overwrite=True``."""
+from __future__ import annotations
+
+import contextlib
+import json
+import math
+import os
+from typing import Any, Iterator
+
+from .errors import GearExportError
+from .feature import INPUTS, RESULTS, WHEELS
+
+JSON_SCHEMA = "gearwb.spur-gear-pair"
+JSON_SCHEMA_VERSION = 1
+# Chord height of the point lists and of the DXF/SVG polylines: a polyline
+# through the points stays within this of the profile, and a spline through
+# them (which bends less than the chords at every point) within it too away
+# from corners; at corners the points crowd in geometrically (CORNER_STEP_MM,
+# doubling) so an interpolating spline cannot swing out.
+DEFLECTION_MM = 1e-4
+CORNER_STEP_MM = 1e-4
+
+
+@contextlib.contextmanager
+def _writing(path: str, overwrite: bool, mode: str = "w") -> Iterator[Any]:
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise GearExportError(f"cannot write {path}: the folder {folder} does not exist")
+    if os.path.exists(path) and not overwrite:
+        raise GearExportError(f"{path} exists; pass overwrite=True (or choose Replace) to replace it")
+    try:
+        encoding = {} if "b" in mode else {"encoding": "utf-8"}
+        f = open(path, mode if overwrite else mode.replace("w", "x"), **encoding)
+    except OSError as e:
+        raise GearExportError(f"cannot write {path}: {e.strerror}") from None
+    with f:
+        yield f
+
+
+def _plain(value: Any) -> tuple[Any, str]:
+    """(number or text, unit) of a property value."""
+    if hasattr(value, "Value") and hasattr(value, "Unit"):
+        unit = "deg" if "Angle" in str(value.Unit) or str(value).endswith("°") else "mm"
+        return value.Value, unit
+    return (list(value) if isinstance(value, (list, tuple)) else value), ""
+
+
+def parameters(pair: Any) -> dict[str, dict[str, tuple[Any, str]]]:
+    """{"inputs": {name: (value, unit)}, "results": {...}} from the pair's properties."""
+    names = {"inputs": list(INPUTS) + ["MakeSolids"], "results": list(RESULTS)}
+    return {group: {n: _plain(getattr(pair, n)) for n in props} for group, props in names.items()}
+
+
+def export_json(pair: Any, path: str, overwrite: bool = False) -> str:
+    params = parameters(pair)
+    doc = {"schema": JSON_SCHEMA, "schema_version": JSON_SCHEMA_VERSION, "label": pair.Label,
+           **{group: {n: {"value": v, "unit": u} for n, (v, u) in values.items()}
+              for group, values in params.items()}}
+    with _writing(path, overwrite) as f:
+        json.dump(doc, f, indent=1)
+        f.write("\n")
+    return path
+
+
+def export_equations(pair: Any, path: str, overwrite: bool = False) -> str:
+    """SolidWorks-style equations: ``"Name" = value`` a line, the unit as a comment."""
+    lines = []
+    for group, values in parameters(pair).items():
+        lines.append(f"' gearwb {group}")
+        for name, (value, unit) in values.items():
+            if isinstance(value, bool):
+                value = int(value)
+            if isinstance(value, (int, float)):
+                text = repr(float(value)) if isinstance(value, float) else str(value)
+            elif isinstance(value, list):
+                continue  # the findings: not an equation
+            else:
+                text = '"' + str(value).replace('"', "'") + '"'
+            lines.append(f'"{name}" = {text}' + (f"   ' {unit}" if unit else ""))
+    with _writing(path, overwrite) as f:
+        f.write("\n".join(lines) + "\n")
+    return path
+
+
+def _edge_parameters(edge: Any) -> list[float]:
+    """Parameters for points along an edge: chord height DEFLECTION_MM, crowded
+    geometrically towards both ends (the corners of the outline)."""
+    u0, u1 = edge.FirstParameter, edge.LastParameter
+    # a chord of length h on curvature k stands k h^2 / 8 off the curve
+    curvature = max(edge.curvatureAt(u0 + (u1 - u0) * i / 64) for i in range(65)) * 1.25
+    length = edge.Length
+    chords = max(1, math.ceil(length / math.sqrt(8 * DEFLECTION_MM / max(curvature, 1e-12))))
+    params = {edge.getParameterByLength(length * i / chords) for i in range(1, chords)}
+    step = CORNER_STEP_MM
+    while step < length / 4:
+        params.add(edge.getParameterByLength(step))
+        params.add(edge.getParameterByLength(length - step))
+        step *= 2
+    return [u0] + sorted(u for u in params if u0 < u < u1) + [u1]
+
+
+def outline_points(sketch: Any, placed: bool = False) -> list[Any]:
+    """The wheel's outline as points in order (the sketch's own frame, or placed),
+    the closing point not repeated."""
+    wire = sketch.Shape.Wires[0]
+    edges = wire.OrderedEdges
+    out: list[Any] = []
+    for edge in edges:
+        pts = [edge.valueAt(u) for u in _edge_parameters(edge)]
+        if out and (pts[0] - out[-1]).Length > 1e-9:
+            pts.reverse()
+        out.extend(pts if not out else pts[1:])
+    if (out[0] - out[-1]).Length < 1e-9:
+        out.pop()
+    if not placed:
+        inverse = sketch.Placement.inverse()
+        out = [inverse.multVec(p) for p in out]
+    return out
+
+
+def export_points(pair: Any, wheel: str, path: str, overwrite: bool = False) -> str:
+    """One point per line, ``x y z`` in mm, in the wheel's own frame (centre at the
+    origin, a tooth on +X): the "curve through XYZ points" format."""
+    if wheel not in WHEELS:
+        raise GearExportError(f"wheel = {wheel!r} is invalid; valid: one of {', '.join(WHEELS)}")
+    points = outline_points(getattr(pair, f"{wheel}Sketch"))
+    with _writing(path, overwrite) as f:
+        f.writelines(f"{p.x:.9f} {p.y:.9f} {p.z:.9f}\n" for p in points)
+    return path
+
+
+def export_step(pair: Any, path: str, overwrite: bool = False) -> str:
+    import Part
+
+    solids = [getattr(pair, f"{w}Solid") for w in WHEELS]
+    if any(s is None for s in solids):
+        raise GearExportError("STEP needs the solids: set MakeSolids to true")
+    with _writing(path, overwrite, "wb"):
+        pass  # claims the name (or fails) before OCC writes there
+    Part.Compound([s.Shape for s in solids]).exportStep(os.path.abspath(path))
+    return path
+
+
+def export_dxf(pair: Any, path: str, overwrite: bool = False) -> str:
+    """Both placed outlines as an R12 DXF: arcs as ARC, the rest as closed-enough
+    POLYLINEs at DEFLECTION_MM, on layers PINION and GEAR."""
+    body = []
+    for wheel in WHEELS:
+        sketch = getattr(pair, f"{wheel}Sketch")
+        for edge in sketch.Shape.Edges:
+            body += _dxf_entity(edge, wheel.upper())
+    text = "\n".join(["0", "SECTION", "2", "ENTITIES", *body, "0", "ENDSEC", "0", "EOF", ""])
+    with _writing(path, overwrite) as f:
+        f.write(text)
+    return path
+
+
+def _dxf_entity(edge: Any, layer: str) -> list[str]:
+    curve = edge.Curve
+    if type(curve).__name__ == "Circle":
+        c = curve.Center
+        a0, a1 = (math.degrees(v) for v in (edge.FirstParameter, edge.LastParameter))
+        turn = math.degrees(math.atan2(curve.XAxis.y, curve.XAxis.x)) if curve.Axis.z > 0 else 0.0
+        return ["0", "ARC", "8", layer, "10", f"{c.x:.9f}", "20", f"{c.y:.9f}", "30", "0",
+                "40", f"{curve.Radius:.9f}", "50", f"{a0 + turn:.9f}", "51", f"{a1 + turn:.9f}"]
+    out = ["0", "POLYLINE", "8", layer, "66", "1", "70", "0"]
+    for u in _edge_parameters(edge):
+        p = edge.valueAt(u)
+        out += ["0", "VERTEX", "8", layer, "10", f"{p.x:.9f}", "20", f"{p.y:.9f}", "30", "0"]
+    return out + ["0", "SEQEND"]
+
+
+def export_svg(pair: Any, path: str, overwrite: bool = False) -> str:
+    """Both placed outlines, seen from +Z, in mm (1 user unit = 1 mm)."""
+    paths, box = [], None
+    for wheel, colour in zip(WHEELS, ("#3d85c6", "#e6a23c")):
+        sketch = getattr(pair, f"{wheel}Sketch")
+        pts = outline_points(sketch, placed=True)
+        bb = sketch.Shape.BoundBox
+        box = bb if box is None else box.united(bb)
+        d = "M " + " L ".join(f"{p.x:.6f},{-p.y:.6f}" for p in pts) + " Z"
+        paths.append(f'<path id="{wheel.lower()}" d="{d}" fill="{colour}" fill-opacity="0.6" '
+                     f'stroke="#222" stroke-width="0.02"/>')
+    margin = 1.0
+    view = (box.XMin - margin, -box.YMax - margin, box.XLength + 2 * margin, box.YLength + 2 * margin)
+    text = (f'<svg xmlns="http://www.w3.org/2000/svg" width="{view[2]:.3f}mm" height="{view[3]:.3f}mm" '
+            f'viewBox="{" ".join(f"{v:.6f}" for v in view)}">\n'
+            f"<title>{pair.Label}: {pair.Label2}</title>\n" + "\n".join(paths) + "\n</svg>\n")
+    with _writing(path, overwrite) as f:
+        f.write(text)
+    return path
+
+
+EXPORTERS = {".json": export_json, ".txt": export_equations, ".step": export_step,
+             ".stp": export_step, ".dxf": export_dxf, ".svg": export_svg}
+
+
+def export_all(pair: Any, folder: str, overwrite: bool = False) -> dict[str, str]:
+    """Every export into a folder: name -> path."""
+    if not os.path.isdir(folder):
+        raise GearExportError(f"cannot write into {folder}: the folder does not exist")
+    out = {
+        "parameters (JSON)": export_json(pair, os.path.join(folder, "gear_pair.json"), overwrite),
+        "equations": export_equations(pair, os.path.join(folder, "gear_pair_equations.txt"), overwrite),
+        "DXF": export_dxf(pair, os.path.join(folder, "gear_pair.dxf"), overwrite),
+        "SVG": export_svg(pair, os.path.join(folder, "gear_pair.svg"), overwrite),
+    }
+    for wheel in WHEELS:
+        out[f"{wheel.lower()} points"] = export_points(
+            pair, wheel, os.path.join(folder, f"{wheel.lower()}_points.txt"), overwrite)
+    if pair.MakeSolids:
+        out["STEP"] = export_step(pair, os.path.join(folder, "gear_pair.step"), overwrite)
+    return out

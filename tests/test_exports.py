@@ -1,0 +1,159 @@
+"""Every export read back and compared with the pair it came from. Lengths in mm."""
+from __future__ import annotations
+
+import json
+import math
+import os
+import re
+
+import FreeCAD as App
+import Part
+import pytest
+
+import gearwb
+from gearwb.errors import GearExportError
+from gearwb.exports import (DEFLECTION_MM, JSON_SCHEMA, export_dxf, export_equations, export_json,
+                            export_points, export_step, export_svg)
+from gearwb.feature import INPUTS, RESULTS
+
+
+@pytest.fixture
+def pair(doc):
+    return gearwb.make_spur_gear_pair(doc, PinionTeeth=17, GearTeeth=29, PinionProfileShift=0.2)
+
+
+def value_of(pair, name):
+    v = getattr(pair, name)
+    return v.Value if hasattr(v, "Value") else v
+
+
+def test_json_has_every_input_and_result(pair, tmp_path):
+    data = json.load(open(export_json(pair, str(tmp_path / "p.json"))))
+    assert data["schema"] == JSON_SCHEMA and data["schema_version"] == 1
+    assert set(data["inputs"]) == set(INPUTS) | {"MakeSolids"}
+    assert set(data["results"]) == set(RESULTS)
+    for group in ("inputs", "results"):
+        for name, entry in data[group].items():
+            assert entry["value"] == value_of(pair, name) or entry["value"] == list(value_of(pair, name))
+    assert data["inputs"]["Module"] == {"value": 2.0, "unit": "mm"}
+    assert data["inputs"]["PressureAngle"] == {"value": 20.0, "unit": "deg"}
+    assert data["results"]["ContactRatio"]["unit"] == ""
+
+
+def test_equations_file_reads_back(pair, tmp_path):
+    text = open(export_equations(pair, str(tmp_path / "eq.txt"))).read()
+    found = {}
+    for line in text.splitlines():
+        m = re.fullmatch(r'"(\w+)" = (\S+)(?:   \' (\w+))?', line)
+        if m:
+            found[m.group(1)] = (m.group(2), m.group(3))
+    assert found["Module"] == ("2.0", "mm") and found["PinionTeeth"] == ("17", None)
+    assert float(found["CentreDistance"][0]) == pytest.approx(pair.CentreDistance.Value, abs=1e-12)
+    assert found["Status"][0] == '"Warning"'
+    assert set(found) >= set(INPUTS) | (set(RESULTS) - {"Findings"})
+
+
+def read_points(path):
+    return [App.Vector(*map(float, line.split())) for line in open(path)]
+
+
+def test_point_lists_lie_on_the_profile_and_a_spline_through_them_stays_within_1um(pair, tmp_path):
+    points = read_points(export_points(pair, "Pinion", str(tmp_path / "pinion.txt")))
+    sketch = pair.PinionSketch
+    local = sketch.Shape.Wires[0].copy()
+    local.Placement = App.Placement()  # the file is in the wheel's own frame
+    local = Part.Wire(Part.__sortEdges__([Part.Edge(g) for i, g in enumerate(sketch.Geometry)
+                                          if not sketch.getConstruction(i)]))
+    sample = points[::97]
+    assert max(local.distToShape(Part.Vertex(p))[0] for p in sample) < 1e-8
+    # chords between neighbours
+    mids = [(points[i] + points[i + 1]) * 0.5 for i in range(0, len(points) - 1, 53)]
+    assert max(local.distToShape(Part.Vertex(p))[0] for p in mids) < DEFLECTION_MM * 1.01
+    # a spline through the points of two teeth, corners included
+    two_teeth = [p for p in points if -0.05 < math.atan2(p.y, p.x) < 4 * math.pi / 17]
+    spline = Part.BSplineCurve()
+    spline.interpolate(two_teeth)
+    worst = max(local.distToShape(Part.Vertex(spline.value(u)))[0]
+                for u in [spline.FirstParameter + (spline.LastParameter - spline.FirstParameter) * k / 3000
+                          for k in range(3001)])
+    assert worst < 1e-3, worst
+
+
+def test_step_reads_back_with_the_same_volumes_and_centres(pair, tmp_path):
+    path = export_step(pair, str(tmp_path / "pair.step"))
+    shape = Part.read(path)
+    solids = sorted(shape.Solids, key=lambda s: s.CenterOfMass.x)
+    assert len(solids) == 2
+    for got, want in zip(solids, (pair.PinionSolid.Shape, pair.GearSolid.Shape)):
+        assert got.Volume == pytest.approx(want.Volume, rel=1e-6)
+        assert (got.CenterOfMass - want.Solids[0].CenterOfMass).Length < 1e-4
+
+
+def test_dxf_reads_back_through_freecads_importer(doc, tmp_path):
+    import Import
+
+    # FreeCAD's DXF importer takes a second a polyline: a pair with few teeth
+    pair = gearwb.make_spur_gear_pair(doc, PinionTeeth=10, GearTeeth=13, MakeSolids=False)
+    path = export_dxf(pair, str(tmp_path / "pair.dxf"))
+    other = App.newDocument("dxf_read")
+    try:
+        Import.readDXF(path, other.Name)
+        edges = [e for o in other.Objects if hasattr(o, "Shape") for e in o.Shape.Edges]
+        arcs = [e for e in edges if type(e.Curve).__name__ == "Circle"]
+        radii = {round(e.Curve.Radius, 9) for e in arcs}
+        for w in (pair.PinionSketch, pair.GearSketch):
+            assert round(max(g.Radius for i, g in enumerate(w.Geometry)
+                             if type(g).__name__ == "ArcOfCircle" and not w.getConstruction(i)), 9) in radii
+        # every imported vertex on one of the two placed outlines
+        outlines = Part.Compound([pair.PinionSketch.Shape, pair.GearSketch.Shape])
+        for e in edges[::23]:
+            for v in e.Vertexes:
+                assert outlines.distToShape(v)[0] < 1e-6
+        assert len(arcs) == 2 * (10 + 13)  # a tip and a root arc per tooth
+    finally:
+        App.closeDocument(other.Name)
+
+
+def test_svg_paths_lie_on_the_placed_outlines(pair, tmp_path):
+    text = open(export_svg(pair, str(tmp_path / "pair.svg"))).read()
+    paths = dict(re.findall(r'<path id="(\w+)" d="([^"]+)"', text))
+    assert set(paths) == {"pinion", "gear"}
+    for wheel, sketch in (("pinion", pair.PinionSketch), ("gear", pair.GearSketch)):
+        pts = [App.Vector(float(x), -float(y), 0)
+               for x, y in re.findall(r"(-?[\d.]+),(-?[\d.]+)", paths[wheel])]
+        assert max(sketch.Shape.distToShape(Part.Vertex(p))[0] for p in pts[::41]) < 2e-6
+
+
+def test_existing_files_are_replaced_only_when_asked(pair, tmp_path):
+    path = tmp_path / "p.json"
+    path.write_text("mine")
+    with pytest.raises(GearExportError, match="exists; pass overwrite=True"):
+        export_json(pair, str(path))
+    assert path.read_text() == "mine"
+    with pytest.raises(GearExportError, match="exists"):
+        export_step(pair, str(path))
+    assert path.read_text() == "mine"
+    export_json(pair, str(path), overwrite=True)
+    assert json.loads(path.read_text())["schema"] == JSON_SCHEMA
+
+
+def test_unwritable_paths_say_so_and_write_nothing_else(pair, tmp_path):
+    with pytest.raises(GearExportError, match="does not exist"):
+        export_svg(pair, str(tmp_path / "missing" / "p.svg"))
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    os.chmod(locked, 0o500)
+    try:
+        if os.access(str(locked), os.W_OK):  # root ignores permissions: use a path under /proc
+            target = "/proc/gearwb-cannot-write.json"
+        else:
+            target = str(locked / "p.json")
+        with pytest.raises(GearExportError, match="cannot write"):
+            export_json(pair, target)
+    finally:
+        os.chmod(locked, 0o700)
+    before = sorted(os.listdir(tmp_path))
+    export_points(pair, "Gear", str(tmp_path / "g.txt"))
+    assert sorted(os.listdir(tmp_path)) == sorted(before + ["g.txt"])
+    with pytest.raises(GearExportError, match="wheel = 'Rack'"):
+        export_points(pair, "Rack", str(tmp_path / "r.txt"))
