@@ -2,7 +2,9 @@
 # gearwb's one entry point. On a fresh Debian machine each command installs what
 # it is missing (FreeCAD's headless package and pytest, from Debian's packages).
 #   bash run.sh main [--out DIR] [Property=value ...]  build the default pair (or the given inputs)
-#   bash run.sh test [pytest args]                     the whole test suite
+#   bash run.sh test [pytest args]                     the whole suite on this machine's FreeCAD,
+#                                                      then on the other supported one (0.20 / 1.0)
+#   bash run.sh test-here [pytest args]                the whole suite on this machine's FreeCAD only
 #   bash run.sh bench                                  every benchmark, as a table
 #   bash run.sh table2 [pinion gear]                   the paper's Table 2
 #   bash run.sh screenshots                            regenerate the README's screenshots
@@ -44,8 +46,15 @@ case "$cmd" in
     headless
     exec "$PY" -m gearwb build "$@" ;;
   test)
+    set +e
+    bash "$here/run.sh" test-here "$@"; here_code=$?
+    bash "$here/.ci/other-freecad.sh" "$@"; other_code=$?
+    echo "run.sh: this machine's FreeCAD: exit $here_code; the other FreeCAD: exit $other_code"
+    [ $here_code -eq 0 ] && [ $other_code -eq 0 ] ;;
+  test-here)
     headless
-    need_packages python3-pytest python3-hypothesis freecad xvfb xauth
+    need_packages python3-pytest python3-hypothesis python3-matplotlib freecad xvfb xauth
+    "$PY" -c 'import FreeCAD; print("run.sh: testing on FreeCAD " + ".".join(FreeCAD.Version()[:3]))'
     exec "$PY" -m pytest -q -p no:cacheprovider tests "$@" ;;
   bench)
     headless
@@ -61,5 +70,5 @@ case "$cmd" in
     headless
     exec "$PY" -m gearwb "$cmd" "$@" ;;
   *)
-    sed -n '2,9p' "$0"; exit 2 ;;
+    sed -n '2,11p' "$0"; exit 2 ;;
 esac

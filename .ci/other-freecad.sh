@@ -19,8 +19,8 @@ sudo=""
 mirror=$(sed -n 's/^URIs: *\([^ ]*\/debian\)\/\{0,1\}$/\1/p' /etc/apt/sources.list.d/*.sources 2>/dev/null | head -n1)
 [ -n "$mirror" ] || mirror=$(awk '$1 == "deb" && $2 ~ /\/debian\/?$/ {print $2; exit}' /etc/apt/sources.list 2>/dev/null)
 
-packages="freecad-python3 python3-pytest python3-hypothesis python3-numpy freecad xvfb xauth"
-if [ ! -x "$root/usr/bin/freecadcmd" ]; then
+packages="freecad-python3 python3-pytest python3-hypothesis python3-numpy python3-matplotlib freecad xvfb xauth"
+if [ ! -x "$root/usr/bin/apt-get" ]; then
   command -v debootstrap >/dev/null || {
     $sudo apt-get update -q >&2
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends debootstrap >&2
@@ -28,6 +28,8 @@ if [ ! -x "$root/usr/bin/freecadcmd" ]; then
   echo "other-freecad: making a Debian $other root in $root" >&2
   $sudo mkdir -p "$root"
   $sudo debootstrap --variant=minbase "$other" "$root" ${mirror:+"$mirror"} >&2
+fi
+if ! $sudo chroot "$root" dpkg-query -W $packages >/dev/null 2>&1; then
   $sudo chroot "$root" apt-get update -q >&2
   $sudo chroot "$root" env DEBIAN_FRONTEND=noninteractive \
     apt-get install -y -q --no-install-recommends $packages >&2
@@ -41,7 +43,7 @@ $sudo mkdir -p "$root/gearwb"
 [ -d "$root/dev/pts" ] && { mountpoint -q "$root/dev" || $sudo mount --bind /dev "$root/dev" 2>/dev/null || true; }
 set +e
 $sudo chroot "$root" env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin LANG=C.UTF-8 CI="${CI:-}" \
-  bash /gearwb/run.sh test "$@"
+  bash /gearwb/run.sh test-here "$@"
 code=$?
 set -e
 mountpoint -q "$root/dev" && $sudo umount "$root/dev" 2>/dev/null

@@ -29,3 +29,4 @@ def make_spur_gear_pair(doc: Any = None, **inputs: Any) -> Any:
     from .feature import make_spur_gear_pair as make
 
     return make(doc, **inputs)
+

@@ -223,17 +223,16 @@ class SpurGearPair:
             attach_children(obj)
             obj.touch()
 
-    def dumps(self) -> None:
-        return None
+    # The proxy keeps nothing between sessions but its type; both pairs of
+    # methods, since 0.20 on Python 3.11 uses one and 1.0 the other.
+    def dumps(self) -> dict:
+        return {"type": TYPE_ID}
 
     def loads(self, state: Any) -> None:
         return None
 
-    def __getstate__(self) -> None:
-        return None
-
-    def __setstate__(self, state: Any) -> None:
-        return None
+    __getstate__ = dumps
+    __setstate__ = loads
 
 
 def mesh_check_key(obj: Any) -> str:

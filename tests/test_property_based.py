@@ -1,0 +1,101 @@
+"""Random inputs, valid and invalid, through the real feature: every outcome is a
+valid pair whose measured geometry agrees with the design core, or a clear error
+with the last good geometry kept. The document survives all of it."""
+from __future__ import annotations
+
+import math
+
+import FreeCAD as App
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import gearwb
+from gearwb.errors import GearError
+from gear_measure import max_radius, min_radius
+
+finite = dict(allow_nan=False, allow_infinity=False)
+INPUTS = st.fixed_dictionaries({}, optional={
+    "Module": st.one_of(st.floats(0.2, 8, **finite), st.sampled_from([0.0, -1.0, 150.0])),
+    "PressureAngle": st.one_of(st.floats(12, 32, **finite), st.sampled_from([0.0, 45.0, 60.0])),
+    "PinionTeeth": st.integers(0, 90),
+    "GearTeeth": st.integers(0, 160),
+    "AddendumFactor": st.floats(0.6, 1.3, **finite),
+    "DedendumFactor": st.floats(0.9, 1.6, **finite),
+    "RootFilletFactor": st.floats(0.0, 0.5, **finite),
+    "PinionProfileShift": st.floats(-0.8, 1.2, **finite),
+    "GearProfileShift": st.floats(-0.8, 1.2, **finite),
+    "BacklashSource": st.sampled_from(["Model", "Recommended", "Custom", "None"]),
+    "CustomBacklash": st.floats(-0.1, 0.6, **finite),
+    "BacklashBy": st.sampled_from(["ToothThinning", "CentreDistance"]),
+})
+
+
+@pytest.fixture(scope="module")
+def shared():
+    doc = App.newDocument("gearwb_hypothesis")
+    pair = gearwb.make_spur_gear_pair(doc, MakeSolids=False)
+    yield doc, pair
+    App.closeDocument(doc.Name)
+
+
+def signature(pair):
+    return (pair.PinionSketch.GeometryCount, pair.GearSketch.GeometryCount,
+            round(pair.PinionSketch.Shape.Length, 9), round(pair.GearSketch.Shape.Length, 9))
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(inputs=INPUTS)
+def test_random_inputs_build_or_fail_clearly(shared, inputs):
+    doc, pair = shared
+    defaults = gearwb.GearPairInputs().as_properties()
+    values = {**defaults, **inputs}
+    before = signature(pair)
+    for name, value in values.items():
+        setattr(pair, name, value)
+    doc.recompute()
+    stored = {n: (getattr(pair, n).Value if hasattr(getattr(pair, n), "Value") else getattr(pair, n))
+              for n in values}
+    try:
+        d = gearwb.design_pair(**stored)
+        from gearwb.profile import wheel_profile
+
+        for w in d.wheels:
+            wheel_profile(d, w)
+        buildable = True
+    except GearError as e:
+        buildable, why = False, str(e)
+    if buildable:
+        assert all(o.State == ["Up-to-date"] for o in doc.Objects), [(o.Name, o.State) for o in doc.Objects]
+        assert pair.Status == d.status
+        w = d.pinion
+        assert max_radius(pair.PinionSketch.Shape, w.tip_radius) == pytest.approx(w.tip_radius, abs=1e-6)
+        assert min_radius(pair.PinionSketch.Shape) == pytest.approx(w.root_radius, abs=1e-6)
+        centre = pair.GearSketch.Placement.Base
+        assert (centre - App.Vector(d.centre_distance, 0, 0)).Length < 1e-9
+        assert math.isclose(pair.CentreDistance.Value, d.centre_distance, abs_tol=1e-9)
+    else:
+        assert "Invalid" in pair.State
+        assert pair.Status == "Error"
+        assert any(f.startswith("error: ") and why in f for f in pair.Findings), (why, pair.Findings)
+        assert signature(pair) == before
+
+
+def test_document_still_saves_and_reopens_after_the_storm(shared, tmp_path):
+    doc, pair = shared
+    for name, value in gearwb.GearPairInputs().as_properties().items():
+        setattr(pair, name, value)
+    doc.recompute()
+    path = tmp_path / "after.FCStd"
+    doc.saveAs(str(path))
+    copy = tmp_path / "copy.FCStd"
+    copy.write_bytes(path.read_bytes())
+    again = App.openDocument(str(copy))
+    try:
+        p = again.getObject(pair.Name)
+        p.touch()
+        again.recompute()
+        assert p.Status == "Warning" and all(o.State == ["Up-to-date"] for o in again.Objects)
+        assert signature(p) == signature(pair)
+    finally:
+        App.closeDocument(again.Name)
