@@ -14,7 +14,7 @@ from .findings import Finding, Level
 from .inputs import BacklashSource
 
 if TYPE_CHECKING:
-    from .design import PairDesign, WheelDesign
+    from .design import PairDesign
 
 CONTACT_RATIO_WARN = 1.2
 TIP_THICKNESS_WARN_MODULES = 0.2

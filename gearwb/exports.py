@@ -152,10 +152,24 @@ def export_dxf(pair: Any, path: str, overwrite: bool = False) -> str:
         sketch = getattr(pair, f"{wheel}Sketch")
         for edge in sketch.Shape.Edges:
             body += _dxf_entity(edge, wheel.upper())
-    text = "\n".join(["0", "SECTION", "2", "ENTITIES", *body, "0", "ENDSEC", "0", "EOF", ""])
+    text = "\n".join([*_dxf_tables(), "0", "SECTION", "2", "ENTITIES", *body, "0", "ENDSEC",
+                      "0", "EOF", ""])
     with _writing(path, overwrite) as f:
         f.write(text)
     return path
+
+
+def _dxf_tables() -> list[str]:
+    """The line type and the two layers the entities name (readers want them declared)."""
+    layers = []
+    for name, colour in (("PINION", 5), ("GEAR", 30)):
+        layers += ["0", "LAYER", "2", name, "70", "0", "62", str(colour), "6", "CONTINUOUS"]
+    return ["0", "SECTION", "2", "TABLES",
+            "0", "TABLE", "2", "LTYPE", "70", "1",
+            "0", "LTYPE", "2", "CONTINUOUS", "70", "0", "3", "Solid line", "72", "65", "73", "0",
+            "40", "0.0", "0", "ENDTAB",
+            "0", "TABLE", "2", "LAYER", "70", "2", *layers, "0", "ENDTAB",
+            "0", "ENDSEC"]
 
 
 def _dxf_entity(edge: Any, layer: str) -> list[str]:

@@ -18,7 +18,6 @@ from typing import Any
 import FreeCAD as App
 import Part
 
-from .feature import WHEELS
 
 CONTACT_TOL_MM = 1e-4      # a tooth pair this close counts as touching
 TOUCH_MM = 1e-7            # flanks this close touch: the turn that closes a gap stops here

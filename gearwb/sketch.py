@@ -8,7 +8,7 @@ import FreeCAD as App
 import Part
 import Sketcher
 
-from .curves import Arc, BSpline, Segment
+from .curves import Arc, Segment
 from .design import PairDesign, WheelDesign
 from .profile import ToothProfile, wheel_profile
 

@@ -57,8 +57,11 @@ def tree_item(label):
 def nearest_icon(item, candidates):
     """Which of the candidate SVGs the tree item shows: the one whose rendering at
     the tree's icon size differs least, pixel by pixel."""
-    size = item.icon(0).availableSizes()[0]
-    shown = item.icon(0).pixmap(size).toImage()
+    full = item.icon(0).availableSizes()[0]
+    # FreeCAD 1.0 draws a visibility eye left of the icon: the icon is the rightmost square
+    side = full.height()
+    size = QtCore.QSize(side, side)
+    shown = item.icon(0).pixmap(full).toImage().copy(full.width() - side, 0, side, side)
 
     def difference(svg):
         other = QtGui.QIcon(svg).pixmap(size).toImage()
@@ -135,6 +138,7 @@ def session():
     tree, item = tree_item(pair.Label)
     icons = {status: icon_path(name) for status, name in ICONS.items()}
     seen["tree_icon_after_insert"] = nearest_icon(item, icons)
+
     seen["tree_children"] = [item.child(i).text(0) for i in range(item.childCount())] if item else []
 
     Gui.SendMsgToActiveView("ViewFit")

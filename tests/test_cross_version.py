@@ -11,7 +11,7 @@ import subprocess
 
 import pytest
 
-import gearwb  # noqa: F401  a plain Python process must import gearwb before opening a pair
+import gearwb  # noqa: F401 (a plain Python process must import gearwb before opening a pair)
 from conftest import ROOT
 
 FIXTURES = os.path.join(ROOT, "tests", "fixtures")

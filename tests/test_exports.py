@@ -89,29 +89,80 @@ def test_step_reads_back_with_the_same_volumes_and_centres(pair, tmp_path):
         assert (got.CenterOfMass - want.Solids[0].CenterOfMass).Length < 1e-4
 
 
-def test_dxf_reads_back_through_freecads_importer(doc, tmp_path):
-    import Import
+DXF_READER = """
+import json, sys
+import FreeCAD as App, Import
+doc = App.newDocument("dxf_read")
+Import.readDXF(sys.argv[-2], doc.Name)
+edges = [e for o in doc.Objects if hasattr(o, "Shape") for e in o.Shape.Edges]
+json.dump({"radii": [e.Curve.Radius for e in edges if type(e.Curve).__name__ == "Circle"],
+           "points": [list(v.Point) for e in edges[::23] for v in e.Vertexes]},
+          open(sys.argv[-1], "w"))
+"""
+ONE_LINE_DXF = "0\nSECTION\n2\nENTITIES\n0\nLINE\n8\n0\n10\n0\n20\n0\n30\n0\n11\n10\n21\n0\n31\n0\n0\nENDSEC\n0\nEOF\n"
 
+
+def read_dxf_with_freecad(path, tmp_path):
+    """FreeCAD's own DXF importer, in freecadcmd (whose Python sees Draft and
+    PySide): (arc radii, sample vertex points), or None where it fails."""
+    import subprocess
+
+    (tmp_path / "read.py").write_text(DXF_READER)
+    out = tmp_path / "read.json"
+    code = f"import sys; sys.argv += [{path!r}, {str(out)!r}]; exec(open({str(tmp_path / 'read.py')!r}).read())"
+    run = subprocess.run(["freecadcmd", "-c", code], capture_output=True, text=True, timeout=300)
+    if run.returncode != 0:
+        return None
+    read = json.load(open(out))
+    return read["radii"], [App.Vector(*p) for p in read["points"]]
+
+
+def read_dxf_entities(path):
+    """A strict reader of the R12 entities gearwb writes: (arc radii, every vertex)."""
+    words = open(path).read().split("\n")
+    pairs = list(zip(words[0::2], words[1::2]))
+    radii, points, entity, values = [], [], None, {}
+    for code, value in pairs + [("0", "EOF")]:
+        if code.strip() == "0":
+            if entity == "ARC":
+                radii.append(float(values["40"]))
+                for angle in ("50", "51"):
+                    a = math.radians(float(values[angle]))
+                    points.append(App.Vector(float(values["10"]) + float(values["40"]) * math.cos(a),
+                                             float(values["20"]) + float(values["40"]) * math.sin(a), 0))
+            elif entity == "VERTEX":
+                points.append(App.Vector(float(values["10"]), float(values["20"]), 0))
+            entity, values = value.strip(), {}
+        else:
+            values[code.strip()] = value.strip()
+    return radii, points
+
+
+def test_dxf_reads_back(doc, tmp_path):
     # FreeCAD's DXF importer takes a second a polyline: a pair with few teeth
     pair = gearwb.make_spur_gear_pair(doc, PinionTeeth=10, GearTeeth=13, MakeSolids=False)
     path = export_dxf(pair, str(tmp_path / "pair.dxf"))
-    other = App.newDocument("dxf_read")
-    try:
-        Import.readDXF(path, other.Name)
-        edges = [e for o in other.Objects if hasattr(o, "Shape") for e in o.Shape.Edges]
-        arcs = [e for e in edges if type(e.Curve).__name__ == "Circle"]
-        radii = {round(e.Curve.Radius, 9) for e in arcs}
-        for w in (pair.PinionSketch, pair.GearSketch):
-            assert round(max(g.Radius for i, g in enumerate(w.Geometry)
-                             if type(g).__name__ == "ArcOfCircle" and not w.getConstruction(i)), 9) in radii
-        # every imported vertex on one of the two placed outlines
-        outlines = Part.Compound([pair.PinionSketch.Shape, pair.GearSketch.Shape])
-        for e in edges[::23]:
-            for v in e.Vertexes:
-                assert outlines.distToShape(v)[0] < 1e-6
-        assert len(arcs) == 2 * (10 + 13)  # a tip and a root arc per tooth
-    finally:
-        App.closeDocument(other.Name)
+    read = read_dxf_with_freecad(path, tmp_path)
+    if read is None:
+        # FreeCAD 1.0's importer fails in freecadcmd on any DXF, a single LINE too;
+        # the strict reader below then reads the file
+        (tmp_path / "line.dxf").write_text(ONE_LINE_DXF)
+        assert read_dxf_with_freecad(str(tmp_path / "line.dxf"), tmp_path) is None
+        assert App.Version()[:2] != ["0", "20"]
+        read = read_dxf_entities(path)
+        points = read[1]
+    else:
+        points = read[1] + read_dxf_entities(path)[1][::50]
+    radii = {round(r, 9) for r in read[0]}
+    for w in (pair.PinionSketch, pair.GearSketch):
+        arcs = [g for i, g in enumerate(w.Geometry)
+                if type(g).__name__ == "ArcOfCircle" and not w.getConstruction(i)]
+        assert {round(max(g.Radius for g in arcs), 9), round(min(g.Radius for g in arcs), 9)} <= radii
+    assert len(read[0]) == 2 * (10 + 13)  # a tip and a root arc per tooth
+    # every vertex read lies on one of the two placed outlines
+    outlines = Part.Compound([pair.PinionSketch.Shape, pair.GearSketch.Shape])
+    for p in points[::7]:
+        assert outlines.distToShape(Part.Vertex(p))[0] < 1e-6
 
 
 def test_svg_paths_lie_on_the_placed_outlines(pair, tmp_path):
