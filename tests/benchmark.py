@@ -131,8 +131,8 @@ def bench_gui_startup() -> list[tuple[str, str]]:
                 initgui.append(seen["initgui_s"])
     os.unlink(f.name)
     return [("GUI start-up to ready, without / with gearwb",
-             f"{min(wall[False]):.2f} s / {min(wall[True]):.2f} s (best of 3; the difference "
-             "is within the noise)"),
+             f"{min(wall[False]):.2f} s / {min(wall[True]):.2f} s (best of 3 each, Xvfb start "
+             "included; whole-process times vary by a few hundred ms)"),
             ("GUI start-up cost of gearwb's InitGui.py", f"{min(initgui) * 1e3:.2f} ms")]
 
 
