@@ -207,6 +207,22 @@ def session():
     seen["export_asked_to_replace"] = asked
     seen["export_replaced"] = os.path.getmtime(os.path.join(export_dir, "gear_pair.json")) >= first
 
+    # the preferences page saves the defaults a new pair's panel starts from
+    from gearwb.preferences_page import GearPairPreferencesPage
+
+    page = GearPairPreferencesPage()
+    page.loadSettings()
+    page.module.setValue(3.5)
+    page.source.setCurrentIndex(page.source.findText("None"))
+    page.saveSettings()
+    Gui.runCommand(gui_commands.SPUR_GEAR_PAIR)
+    wait(200)
+    seen["panel_from_preferences"] = [editor("Module").value(), editor("BacklashSource").currentText()]
+    press(QtGui.QDialogButtonBox.Cancel)
+    page.module.setValue(2.0)
+    page.source.setCurrentIndex(page.source.findText("Model"))
+    page.saveSettings()
+
     # cancel leaves the document untouched
     count = len(doc.Objects)
     Gui.runCommand(gui_commands.SPUR_GEAR_PAIR)

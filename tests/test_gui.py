@@ -91,6 +91,11 @@ def test_cancel_leaves_the_document_untouched(gui):
     assert seen["cancel_untouched"]
 
 
+def test_preferences_page_sets_the_panels_defaults(gui):
+    seen, _, _ = gui
+    assert seen["panel_from_preferences"] == [3.5, "None"]
+
+
 def test_screenshots_saved(gui):
     _, _, shots = gui
     for name in ("pair-3d.png", "pair-panel.png"):
