@@ -176,29 +176,29 @@ class SpurGearPair:
             raise  # FreeCAD marks the pair invalid and keeps the last geometry
         for name, value in result_values(d).items():
             setattr(obj, name, value)
-        try:
-            profiles = [wheel_profile(d, w) for w in d.wheels]
-        except GearError as e:
-            self._flag(obj, d.findings + (Finding(Level.ERROR, "geometry", str(e)),))
-            raise
-        self._flag(obj, d.findings + mesh_check_findings(obj))
-        self._build(obj, d, profiles)
-
-    def _build(self, obj: Any, d: PairDesign, profiles: list[ToothProfile]) -> None:
         placements = wheel_placements(obj.Placement, d)
-        # FaceWidth alone changes only the solids: leave the sketches untouched
+        # FaceWidth alone changes only the solids: the outlines stay as they are
         key = (d.inputs.with_properties(FaceWidth=1.0), tuple(str(p) for p in placements))
-        sketches = [getattr(obj, f"{w}Sketch") for w in WHEELS]
-        if key != getattr(self, "_built", None) or any(sk is None for sk in sketches):
-            for sk, wheel, profile, place in zip(sketches, d.wheels, profiles, placements):
-                if sk is None:
-                    continue  # children are made outside a recompute (attach_children)
-                write_wheel_sketch(sk, d, wheel, profile)
-                sk.Placement = place
+        if key != getattr(self, "_built", None):
+            try:
+                profiles = [wheel_profile(d, w) for w in d.wheels]
+            except GearError as e:
+                self._flag(obj, d.findings + (Finding(Level.ERROR, "geometry", str(e)),))
+                raise
+            self._write_sketches(obj, d, profiles, placements)
             self._built = key
+        self._flag(obj, d.findings + mesh_check_findings(obj))
         keep = obj.Placement
         obj.Shape = _working_pitch_circles(d)
         obj.Placement = keep
+
+    def _write_sketches(self, obj: Any, d: PairDesign, profiles: list[ToothProfile],
+                        placements: tuple[Any, Any]) -> None:
+        for w, wheel, profile, place in zip(WHEELS, d.wheels, profiles, placements):
+            sketch = getattr(obj, f"{w}Sketch")
+            if sketch is not None:  # children are made outside a recompute (attach_children)
+                write_wheel_sketch(sketch, d, wheel, profile)
+                sketch.Placement = place
 
     def _flag(self, obj: Any, findings: tuple[Finding, ...]) -> None:
         lines = [str(f) for f in findings]

@@ -62,7 +62,7 @@ class _OnPair:
 
 class CheckMeshCommand(_OnPair):
     def GetResources(self) -> dict:
-        return {"Pixmap": icon_path("SpurGearPair.svg"),
+        return {"Pixmap": icon_path("GearWB_CheckMesh.svg"),
                 "MenuText": QT_TRANSLATE_NOOP("GearWB_CheckMesh", "Check mesh"),
                 "ToolTip": QT_TRANSLATE_NOOP(
                     "GearWB_CheckMesh", "Turn the pair through a mesh cycle and measure backlash, "
@@ -119,7 +119,7 @@ class AnimateCommand(_OnPair):
         self.start = {}
 
     def GetResources(self) -> dict:
-        return {"Pixmap": icon_path("SpurGearPair.svg"),
+        return {"Pixmap": icon_path("GearWB_Animate.svg"),
                 "MenuText": QT_TRANSLATE_NOOP("GearWB_Animate", "Animate mesh"),
                 "ToolTip": QT_TRANSLATE_NOOP("GearWB_Animate",
                                              "Turn the meshed pair at its ratio; run again to stop")}
@@ -164,7 +164,7 @@ class AnimateCommand(_OnPair):
 
 class ExportCommand(_OnPair):
     def GetResources(self) -> dict:
-        return {"Pixmap": icon_path("SpurGearPair.svg"),
+        return {"Pixmap": icon_path("GearWB_Export.svg"),
                 "MenuText": QT_TRANSLATE_NOOP("GearWB_Export", "Export pair..."),
                 "ToolTip": QT_TRANSLATE_NOOP(
                     "GearWB_Export", "Write parameters (JSON, equations), point lists, STEP, DXF "

@@ -96,6 +96,7 @@ def session():
                        if tb.windowTitle() == "Gear Pair" for a in tb.actions()]
     seen["shortcut_users"] = list(Gui.Command.listByShortcut(gui_commands.SHORTCUT))
     seen["info"] = cmd.getInfo()
+    seen["pixmaps"] = [Gui.Command.get(c).getInfo()["pixmap"] for c in gui_commands.COMMANDS]
     seen["active_without_document"] = cmd.isActive()
     doc = App.newDocument("GuiTest")
     doc.UndoMode = 1

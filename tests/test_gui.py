@@ -33,6 +33,8 @@ def test_workbench_toolbar_and_command(gui):
     info = seen["info"]
     assert info["menuText"] == "Spur Gear Pair" and info["toolTip"] and info["statusTip"]
     assert info["pixmap"].endswith("SpurGearPair.svg")
+    # every command its own icon, and every icon there
+    assert len(set(seen["pixmaps"])) == 4 and all(os.path.isfile(p) for p in seen["pixmaps"])
     # no other command of Part, Sketcher or PartDesign uses the shortcut
     assert seen["shortcut_users"] == ["GearWB_SpurGearPair"]
 
