@@ -6,7 +6,7 @@ import os
 
 import pytest
 
-from gui_run import run_gui_session
+from gui_run import ROOT, run_gui_session
 
 
 @pytest.fixture(scope="module")
@@ -34,7 +34,9 @@ def test_workbench_toolbar_and_command(gui):
     assert info["menuText"] == "Spur Gear Pair" and info["toolTip"] and info["statusTip"]
     assert info["pixmap"].endswith("SpurGearPair.svg")
     # every command its own icon, and every icon there
-    assert len(set(seen["pixmaps"])) == 4 and all(os.path.isfile(p) for p in seen["pixmaps"])
+    names = [os.path.basename(p) for p in seen["pixmaps"]]
+    assert len(set(names)) == 4
+    assert all(os.path.isfile(os.path.join(ROOT, "icons", n)) for n in names)
     # no other command of Part, Sketcher or PartDesign uses the shortcut
     assert seen["shortcut_users"] == ["GearWB_SpurGearPair"]
 
