@@ -40,18 +40,23 @@ def _writing(path: str, overwrite: bool, mode: str = "w") -> Iterator[Any]:
         yield f
 
 
-def _plain(value: Any) -> tuple[Any, str]:
-    """(number or text, unit) of a property value."""
-    if hasattr(value, "Value") and hasattr(value, "Unit"):
-        unit = "deg" if "Angle" in str(value.Unit) or str(value).endswith("°") else "mm"
-        return value.Value, unit
-    return (list(value) if isinstance(value, (list, tuple)) else value), ""
+UNITS = {"App::PropertyAngle": "deg", "App::PropertyLength": "mm", "App::PropertyDistance": "mm"}
+
+
+def _plain(pair: Any, name: str) -> tuple[Any, str]:
+    """(number or text, unit) of one of the pair's properties, the unit from its type."""
+    value = getattr(pair, name)
+    if hasattr(value, "Value"):
+        value = value.Value
+    elif isinstance(value, (list, tuple)):
+        value = list(value)
+    return value, UNITS.get(pair.getTypeIdOfProperty(name), "")
 
 
 def parameters(pair: Any) -> dict[str, dict[str, tuple[Any, str]]]:
     """{"inputs": {name: (value, unit)}, "results": {...}} from the pair's properties."""
     names = {"inputs": list(INPUTS) + ["MakeSolids"], "results": list(RESULTS)}
-    return {group: {n: _plain(getattr(pair, n)) for n in props} for group, props in names.items()}
+    return {group: {n: _plain(pair, n) for n in props} for group, props in names.items()}
 
 
 def export_json(pair: Any, path: str, overwrite: bool = False) -> str:

@@ -187,7 +187,7 @@ class SpurGearPair:
                 raise
             self._write_sketches(obj, d, profiles, placements)
             self._built = key
-        self._flag(obj, d.findings + mesh_check_findings(obj))
+        self._flag(obj, d.findings + mesh_check_findings(obj, d.inputs))
         keep = obj.Placement
         obj.Shape = _working_pitch_circles(d)
         obj.Placement = keep
@@ -235,16 +235,16 @@ class SpurGearPair:
     __setstate__ = loads
 
 
-def mesh_check_key(obj: Any) -> str:
+def mesh_check_key(inputs: GearPairInputs) -> str:
     """What a mesh check was run for: the inputs, as text."""
-    return repr(sorted(read_inputs(obj).as_properties().items()))
+    return repr(sorted(inputs.as_properties().items()))
 
 
-def mesh_check_findings(obj: Any) -> tuple[Finding, ...]:
+def mesh_check_findings(obj: Any, inputs: GearPairInputs) -> tuple[Finding, ...]:
     """An error finding while the last mesh check, run for these very inputs,
     found the wheels overlapping; nothing once the inputs have changed."""
     lines = list(getattr(obj, "MeshCheck", []) or [])
-    if len(lines) < 3 or lines[0] != f"inputs: {mesh_check_key(obj)}":
+    if len(lines) < 3 or lines[0] != f"inputs: {mesh_check_key(inputs)}":
         return ()
     if lines[1] != "overlap: yes":
         return ()

@@ -244,13 +244,13 @@ def _turn_until_touch(mesh: _Mesh, centred, sense: int, tip_radius: float) -> tu
 def record_on_pair(pair: Any, check: MeshCheck) -> None:
     """Keep the check's summary on the pair (group Mesh check) and recompute it, so
     an overlap shows as an error finding until the inputs change."""
-    from .feature import mesh_check_key
+    from .feature import mesh_check_key, read_inputs
 
     if "MeshCheck" not in pair.PropertiesList:
         pair.addProperty("App::PropertyStringList", "MeshCheck", "Mesh check",
                          "The last kinematic mesh check, for the inputs it names")
         pair.setEditorMode("MeshCheck", 1)
     overlap = "overlap: yes" if check.overlap_steps else "overlap: no"
-    pair.MeshCheck = [f"inputs: {mesh_check_key(pair)}", overlap] + check.summary()
+    pair.MeshCheck = [f"inputs: {mesh_check_key(read_inputs(pair))}", overlap] + check.summary()
     pair.touch()
     pair.Document.recompute()
