@@ -17,7 +17,7 @@ class GearPairWorkbench(FreeCADGui.Workbench):
         self.__class__.Icon = os.path.join(os.path.dirname(package), "icons", "gearwb.svg")
 
     def Initialize(self):
-        from gearwb import gui_commands, preferences_page
+        from gearwb.gui import commands as gui_commands, preferences_page
 
         gui_commands.register()
         self.appendToolbar("Gear Pair", gui_commands.COMMANDS)

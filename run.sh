@@ -2,9 +2,11 @@
 # gearwb's one entry point. On a fresh Debian machine each command installs what
 # it is missing (FreeCAD's headless package and pytest, from Debian's packages).
 #   bash run.sh main [--out DIR] [Property=value ...]  build the default pair (or the given inputs)
-#   bash run.sh test [pytest args]                     the whole suite on this machine's FreeCAD,
-#                                                      then on the other supported one (0.20 / 1.0)
+#   bash run.sh test [pytest args]                     lint and types, then the whole suite on this
+#                                                      machine's FreeCAD and on the other supported
+#                                                      ones (0.20, 1.0, 1.1) in Debian roots
 #   bash run.sh test-here [pytest args]                the whole suite on this machine's FreeCAD only
+#   bash run.sh lint                                   flake8 on the tree, mypy on gearwb/core
 #   bash run.sh bench                                  every benchmark, as a table
 #   bash run.sh table2 [pinion gear]                   the paper's Table 2
 #   bash run.sh screenshots                            regenerate the README's screenshots
@@ -46,11 +48,30 @@ case "$cmd" in
     headless
     exec "$PY" -m gearwb build "$@" ;;
   test)
+    . /etc/os-release
     set +e
-    bash "$here/run.sh" test-here "$@"; here_code=$?
-    bash "$here/.ci/other-freecad.sh" "$@"; other_code=$?
-    echo "run.sh: this machine's FreeCAD: exit $here_code; the other FreeCAD: exit $other_code"
-    [ $here_code -eq 0 ] && [ $other_code -eq 0 ] ;;
+    bash "$here/run.sh" lint; lint_code=$?
+    leg() {  # name, command...: runs a leg, times it, keeps its exit code
+      local name=$1 start=$SECONDS code
+      shift
+      "$@"; code=$?
+      summary+=("$name: exit $code in $((SECONDS - start)) s")
+      [ $code -eq 0 ] || failed=1
+    }
+    summary=("lint and types: exit $lint_code")
+    failed=$lint_code
+    leg "this machine ($VERSION_CODENAME)" bash "$here/run.sh" test-here "$@"
+    for release in bookworm trixie sid; do
+      [ "$release" = "${VERSION_CODENAME:-}" ] || leg "$release root" bash "$here/.ci/other-freecad.sh" "$release" "$@"
+    done
+    printf 'run.sh: %s\n' "${summary[@]}"
+    [ "$failed" -eq 0 ] ;;
+  lint)
+    need_packages python3-flake8 mypy python3-numpy
+    "$PY" -m flake8 --max-line-length 120 gearwb tests Init.py InitGui.py || exit 1
+    # the core's public API is typed for real: numpy arrays and dataclasses
+    exec "$PY" -m mypy --follow-imports=silent --disallow-untyped-defs --disallow-incomplete-defs \
+      --warn-unused-ignores --no-implicit-optional gearwb/core ;;
   test-here)
     headless
     need_packages python3-pytest python3-hypothesis python3-matplotlib freecad xvfb xauth
@@ -70,5 +91,5 @@ case "$cmd" in
     headless
     exec "$PY" -m gearwb "$cmd" "$@" ;;
   *)
-    sed -n '2,11p' "$0"; exit 2 ;;
+    sed -n '2,14p' "$0"; exit 2 ;;
 esac

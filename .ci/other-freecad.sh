@@ -1,17 +1,13 @@
 #!/usr/bin/env bash
-# Runs the test suite on the *other* supported FreeCAD, in a Debian root made
-# with debootstrap: FreeCAD 1.0 (Debian 13) on a Debian 12 machine, FreeCAD
-# 0.20 (Debian 12) on a Debian 13 machine. The root is kept between runs.
-#   bash .ci/other-freecad.sh [pytest args]
+# Runs the test suite on another supported FreeCAD, in a Debian root made with
+# debootstrap and kept between runs in /var/cache/gearwb/RELEASE:
+#   bookworm: FreeCAD 0.20 (Python 3.11), trixie: 1.0 (3.13), sid: 1.1 (3.14).
+#   bash .ci/other-freecad.sh RELEASE [pytest args]
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-. /etc/os-release
-case "${VERSION_CODENAME:-}" in
-  bookworm) other=trixie ;;
-  trixie) other=bookworm ;;
-  *) echo "other-freecad: unknown Debian release '${VERSION_CODENAME:-}'" >&2; exit 2 ;;
-esac
-root=${GEARWB_OTHER_ROOT:-/var/cache/gearwb/$other}
+release=${1:?usage: other-freecad.sh bookworm|trixie|sid [pytest args]}
+shift
+root=${GEARWB_ROOTS:-/var/cache/gearwb}/$release
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
 
@@ -25,12 +21,13 @@ if [ ! -x "$root/usr/bin/apt-get" ]; then
     $sudo apt-get update -q >&2
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends debootstrap >&2
   }
-  echo "other-freecad: making a Debian $other root in $root" >&2
+  echo "other-freecad: making a Debian $release root in $root" >&2
   $sudo mkdir -p "$root"
-  $sudo debootstrap --variant=minbase "$other" "$root" ${mirror:+"$mirror"} >&2
+  $sudo debootstrap --variant=minbase "$release" "$root" ${mirror:+"$mirror"} >&2
 fi
 if ! $sudo chroot "$root" dpkg-query -W $packages >/dev/null 2>&1; then
-  $sudo chroot "$root" apt-get update -q >&2
+  # sid's Release file can be past its Valid-Until date on a mirror snapshot
+  $sudo chroot "$root" apt-get -o Acquire::Check-Valid-Until=false update -q >&2
   $sudo chroot "$root" env DEBIAN_FRONTEND=noninteractive \
     apt-get install -y -q --no-install-recommends $packages >&2
 fi

@@ -1,32 +1,48 @@
 """gearwb: a checked, parametric spur gear pair for FreeCAD.
 
-The design math (``design_pair`` and the modules it uses) is plain Python with
-numpy; ``make_spur_gear_pair`` builds the FreeCAD object and imports FreeCAD
-only when called.
+Three layers, imports going down only: ``gearwb.core`` (the design math, numpy
+only), ``gearwb.app`` (the FreeCAD document, headless) and ``gearwb.gui`` (Qt and
+FreeCADGui). This package itself imports only the core, so ``import gearwb``
+works without FreeCAD; ``make_spur_gear_pair`` and ``check_mesh`` import FreeCAD
+when called.
 """
 from __future__ import annotations
 
 from typing import Any
 
-from .design import PairDesign, WheelDesign, design_pair
-from .errors import GearError, GearGeometryError, GearInputError
-from .findings import Finding, Level
-from .inputs import BacklashBy, BacklashSource, GearPairInputs
+from .core.design import design_pair
+from .core.errors import GearError, GearExportError, GearGeometryError, GearInputError
+from .core.findings import Finding, Level
+from .core.input_schema import BacklashBy, BacklashSource
+from .core.inputs import GearPairInputs
+from .core.mesh_result import MeshCheck
+from .core.model import PairDesign, WheelDesign
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 __all__ = [
-    "BacklashBy", "BacklashSource", "Finding", "GearError", "GearGeometryError",
-    "GearInputError", "GearPairInputs", "Level", "PairDesign", "WheelDesign",
-    "design_pair", "make_spur_gear_pair",
+    "BacklashBy", "BacklashSource", "Finding", "GearError", "GearExportError",
+    "GearGeometryError", "GearInputError", "GearPairInputs", "Level", "MeshCheck", "PairDesign",
+    "WheelDesign", "check_mesh", "design_pair", "make_spur_gear_pair",
 ]
 
 
 def make_spur_gear_pair(doc: Any = None, **inputs: Any) -> Any:
     """Add a Spur Gear Pair to ``doc`` (the active document, or a new one) with the
     given inputs by property name (``Module=3, PinionTeeth=17``), recompute it and
-    return it."""
-    from .feature import make_spur_gear_pair as make
+    return it. In the GUI the pair gets its view provider too."""
+    import FreeCAD as App
 
-    return make(doc, **inputs)
+    from .app.feature import make_spur_gear_pair as make
 
+    view_provider = None
+    if App.GuiUp:
+        from .gui.viewprovider import ViewProviderSpurGearPair as view_provider
+    return make(doc, view_provider=view_provider, **inputs)
+
+
+def check_mesh(pair: Any, steps: int = 60, cycle_pitches: float = 1.0) -> MeshCheck:
+    """The kinematic mesh check of a placed pair (``gearwb.app.mesh_check``)."""
+    from .app.mesh_check import check_mesh as check
+
+    return check(pair, steps, cycle_pitches)

@@ -24,7 +24,7 @@ def best_of(fn: Callable[[], object], repeat: int = 5, number: int = 1) -> float
 def bench_design() -> list[tuple[str, str]]:
     import numpy as np
     from gearwb import design_pair
-    from gearwb.sweep import sweep
+    from gearwb.core.sweep import sweep
 
     one = best_of(lambda: design_pair(Module=2, PinionTeeth=20, GearTeeth=40), 7, 200)
     m, a, z1, z2 = np.meshgrid([0.5, 1, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10, 12, 16, 20, 25],
@@ -38,8 +38,8 @@ def bench_design() -> list[tuple[str, str]]:
 def bench_sketch() -> list[tuple[str, str]]:
     import FreeCAD as App
     from gearwb import design_pair
-    from gearwb.profile import wheel_profile
-    from gearwb.sketch import write_wheel_sketch
+    from gearwb.core.profile import wheel_profile
+    from gearwb.app.sketch import write_wheel_sketch
 
     rows = []
     doc = App.newDocument("bench_sketch")

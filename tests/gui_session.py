@@ -1,5 +1,7 @@
 """Run by the real FreeCAD GUI (under Xvfb) from test_gui.py: drives the
-workbench as a user would and writes what it saw to $GEARWB_GUI_OUT (JSON).
+workbench as a user would, in independent steps, and writes what each step saw
+to $GEARWB_GUI_OUT (JSON), one entry per step; a step that raises records its
+traceback and the next step still runs, in a document of its own.
 Screenshots go to $GEARWB_SHOTS. Not collected by pytest."""
 import json
 import os
@@ -11,7 +13,12 @@ from PySide import QtCore, QtGui
 
 OUT = os.environ["GEARWB_GUI_OUT"]
 SHOTS = os.environ.get("GEARWB_SHOTS", "")
-seen = {}
+STEPS = []
+
+
+def step(fn):
+    STEPS.append(fn)
+    return fn
 
 
 def wait(ms=50):
@@ -75,6 +82,12 @@ def nearest_icon(item, candidates):
     return min(candidates, key=lambda name: difference(candidates[name]))
 
 
+def status_icons():
+    from gearwb.gui.icons import STATUS_ICONS, icon_path
+
+    return {status: icon_path(name) for status, name in STATUS_ICONS.items()}
+
+
 def report_view_text():
     for w in mw().findChildren(QtGui.QTextEdit):
         if "Report" in w.objectName() or "Report" in (w.parent().objectName() if w.parent() else ""):
@@ -82,32 +95,78 @@ def report_view_text():
     return ""
 
 
-def session():
-    from gearwb import gui_commands
-    from gearwb.viewprovider import ICONS, icon_path
+def new_document(name):
+    doc = App.newDocument(name)
+    doc.UndoMode = 1
+    wait()
+    return doc
 
-    seen["workbench_listed"] = "GearPairWorkbench" in Gui.listWorkbenches()
+
+def commands():
+    from gearwb.gui import commands as gui_commands
+
+    return gui_commands
+
+
+def pair_of(doc):
+    return [o for o in doc.Objects if getattr(o, "GearWbType", "") == "SpurGearPair"][0]
+
+
+def made_pair(doc, **inputs):
+    """A pair as the command makes it, with its view provider."""
+    pair = commands().make_pair_in_gui(doc, **inputs)
+    wait(100)
+    return pair
+
+
+def answer_dialogs(answer, asked):
+    """Answer the next modal message boxes with the button ``answer``, keeping their texts."""
+    def poll():
+        box = QtGui.QApplication.activeModalWidget()
+        if isinstance(box, QtGui.QMessageBox):
+            asked.append(box.text())
+            button = box.button(answer)
+            (button or box.buttons()[0]).click()
+
+    timer = QtCore.QTimer()
+    timer.timeout.connect(poll)
+    timer.start(50)
+    return timer
+
+
+@step
+def workbench():
+    c = commands()
+    seen = {"listed": "GearPairWorkbench" in Gui.listWorkbenches()}
     for other in ("PartWorkbench", "SketcherWorkbench", "PartDesignWorkbench"):
         Gui.activateWorkbench(other)  # so their shortcuts are registered too
     Gui.activateWorkbench("GearPairWorkbench")
     wait()
-    cmd = Gui.Command.get(gui_commands.SPUR_GEAR_PAIR)
+    cmd = Gui.Command.get(c.SPUR_GEAR_PAIR)
     seen["toolbar"] = [a.text() for tb in mw().findChildren(QtGui.QToolBar)
                        if tb.windowTitle() == "Gear Pair" for a in tb.actions()]
-    seen["shortcut_users"] = list(Gui.Command.listByShortcut(gui_commands.SHORTCUT))
+    seen["shortcut_users"] = list(Gui.Command.listByShortcut(c.SHORTCUT))
     seen["info"] = cmd.getInfo()
-    seen["pixmaps"] = [Gui.Command.get(c).getInfo()["pixmap"] for c in gui_commands.COMMANDS]
-    seen["active_without_document"] = cmd.isActive()
-    doc = App.newDocument("GuiTest")
-    doc.UndoMode = 1
+    seen["pixmaps"] = [Gui.Command.get(n).getInfo()["pixmap"] for n in c.COMMANDS]
+    for name in list(App.listDocuments()):
+        App.closeDocument(name)
     wait()
+    seen["active_without_document"] = cmd.isActive()
+    new_document("Workbench")
     seen["active_with_document"] = cmd.isActive()
+    return seen
 
-    # insert: the panel opens, main inputs first, the rest folded
-    Gui.runCommand(gui_commands.SPUR_GEAR_PAIR)
+
+@step
+def insert():
+    """The command's panel: main inputs first, the rest folded, live results; OK
+    makes the pair in one undo step."""
+    c = commands()
+    doc = new_document("Insert")
+    Gui.runCommand(c.SPUR_GEAR_PAIR)
     wait(200)
-    seen["panel_open"] = panel() is not None
-    seen["folded_hidden"] = not panel().findChild(QtGui.QWidget, "FaceWidth").isVisible()
+    seen = {"panel_open": panel() is not None,
+            "folded_hidden": not panel().findChild(QtGui.QWidget, "FaceWidth").isVisible()}
     grid = panel().layout().itemAt(0).layout()
     seen["first_inputs"] = [grid.itemAtPosition(r, 1).widget().objectName() for r in range(4)]
     seen["suffixes"] = [editor("Module").suffix(), editor("PressureAngle").suffix()]
@@ -126,7 +185,7 @@ def session():
     seen["objects_before_ok"] = len(doc.Objects)
     press(QtGui.QDialogButtonBox.Ok)
     wait(300)
-    pair = [o for o in doc.Objects if getattr(o, "GearWbType", "") == "SpurGearPair"][0]
+    pair = pair_of(doc)
     seen["pair"] = {"Status": pair.Status, "Label2": pair.Label2, "Module": pair.Module.Value,
                     "PinionTeeth": pair.PinionTeeth, "State": pair.State,
                     "children": [pair.PinionSketch.Name, pair.GearSketch.Name,
@@ -137,21 +196,29 @@ def session():
     seen["panel_closed_after_ok"] = panel() is None
     seen["undo_names"] = list(doc.UndoNames)
     tree, item = tree_item(pair.Label)
-    icons = {status: icon_path(name) for status, name in ICONS.items()}
-    seen["tree_icon_after_insert"] = nearest_icon(item, icons)
-
-    seen["tree_children"] = [item.child(i).text(0) for i in range(item.childCount())] if item else []
-
+    seen["tree_icon"] = nearest_icon(item, status_icons())
+    seen["tree_children"] = [item.child(i).text(0) for i in range(item.childCount())]
     Gui.SendMsgToActiveView("ViewFit")
     Gui.activeDocument().activeView().viewIsometric()
     Gui.SendMsgToActiveView("ViewFit")
     wait(200)
     if SHOTS:
         Gui.activeDocument().activeView().saveImage(os.path.join(SHOTS, "pair-3d.png"), 1000, 700, "White")
+    doc.undo()
+    doc.recompute()
+    seen["objects_after_undo"] = len(doc.Objects)
+    return seen
 
-    # reopen by double-click in the tree, make it a clean pair
-    rect = tree.visualItemRect(item)
-    double_click(tree.viewport(), rect.center())
+
+@step
+def edit_by_double_click():
+    """Double-click in the tree reopens the panel on the pair; OK edits it."""
+    doc = new_document("Edit")
+    pair = made_pair(doc, Module=1.0, PinionTeeth=13, GearTeeth=17)
+    seen = {"status_before": pair.Status}
+    tree, item = tree_item(pair.Label)
+    seen["tree_icon_before"] = nearest_icon(item, status_icons())
+    double_click(tree.viewport(), tree.visualItemRect(item).center())
     wait(300)
     seen["reopened_module"] = panel() is not None and editor("Module").value()
     editor("Module").setValue(2.0)
@@ -167,79 +234,163 @@ def session():
         save_window(os.path.join(SHOTS, "pair-panel.png"))
     press(QtGui.QDialogButtonBox.Ok)
     wait(300)
-    seen["clean"] = {"Status": pair.Status, "PinionTeeth": pair.PinionTeeth, "Backlash": pair.Backlash.Value}
+    seen["after"] = {"Status": pair.Status, "PinionTeeth": pair.PinionTeeth, "Backlash": pair.Backlash.Value}
     _, item = tree_item(pair.Label)
-    seen["tree_icon_after_edit"] = nearest_icon(item, icons)
-    seen["undo_names_after_edit"] = list(doc.UndoNames)
+    seen["tree_icon_after"] = nearest_icon(item, status_icons())
+    seen["undo_names"] = list(doc.UndoNames)
+    doc.undo()
+    doc.recompute()
+    seen["teeth_after_undo"] = pair.PinionTeeth
+    return seen
 
-    # mesh check, animation and export on the selected pair
+
+@step
+def edit_then_cancel():
+    """Cancel on an edited pair leaves it exactly as it was."""
+    doc = new_document("EditCancel")
+    pair = made_pair(doc)
+    before = (pair.GearTeeth, pair.GearSketch.GeometryCount, pair.GearSolid.Shape.Volume, list(doc.UndoNames))
+    Gui.ActiveDocument.setEdit(pair.Name, 0)
+    wait(300)
+    opened = panel() is not None
+    editor("GearTeeth").setValue(77)
+    editor("Module").setValue(3.0)
+    wait()
+    press(QtGui.QDialogButtonBox.Cancel)
+    wait(200)
+    after = (pair.GearTeeth, pair.GearSketch.GeometryCount, pair.GearSolid.Shape.Volume, list(doc.UndoNames))
+    return {"opened": opened, "closed": panel() is None, "before": before, "after": after,
+            "module": pair.Module.Value, "states": sorted({tuple(o.State) for o in doc.Objects})}
+
+
+@step
+def insert_then_cancel():
+    doc = new_document("InsertCancel")
+    Gui.runCommand(commands().SPUR_GEAR_PAIR)
+    wait(200)
+    editor("GearTeeth").setValue(77)
+    press(QtGui.QDialogButtonBox.Cancel)
+    return {"objects": len(doc.Objects), "closed": panel() is None, "undo_names": list(doc.UndoNames)}
+
+
+@step
+def mesh_check_animation_export():
+    c = commands()
+    doc = new_document("Commands")
+    pair = made_pair(doc, BacklashSource="Recommended")
     Gui.Selection.clearSelection()
     Gui.Selection.addSelection(pair)
-    seen["pair_commands_active"] = [Gui.Command.get(c).isActive() for c in
-                                    (gui_commands.CHECK_MESH, gui_commands.ANIMATE, gui_commands.EXPORT)]
-    Gui.runCommand(gui_commands.CHECK_MESH)
+    seen = {"active": [Gui.Command.get(n).isActive() for n in (c.CHECK_MESH, c.ANIMATE, c.EXPORT)]}
+    Gui.runCommand(c.CHECK_MESH)
     wait(300)
     dialog = mw().findChild(QtGui.QDialog, "GearWbMeshCheck")
-    seen["mesh_dialog"] = dialog.findChild(QtGui.QLabel, "summary").text() if dialog else None
-    seen["mesh_plot_width"] = dialog.findChildren(QtGui.QLabel)[0].pixmap().width() if dialog else 0
+    seen["dialog"] = dialog.findChild(QtGui.QLabel, "summary").text() if dialog else None
+    seen["plot_width"] = dialog.findChildren(QtGui.QLabel)[0].pixmap().width() if dialog else 0
     if dialog:
         dialog.close()
-    seen["mesh_check_property"] = list(pair.MeshCheck)
+    seen["record"] = {"for_these_inputs": bool(pair.MeshCheckFor), "overlap": pair.MeshCheckOverlap,
+                      "summary": list(pair.MeshCheckSummary)}
     start = pair.PinionSolid.Placement.Rotation.Angle
-    Gui.runCommand(gui_commands.ANIMATE)
+    Gui.runCommand(c.ANIMATE)
     wait(500)
     seen["animation_turned_deg"] = abs(pair.PinionSolid.Placement.Rotation.Angle - start) * 57.2958
     if SHOTS:
         Gui.activeDocument().activeView().saveImage(os.path.join(SHOTS, "pair-animating.png"), 800, 560, "White")
-    Gui.runCommand(gui_commands.ANIMATE)
+    Gui.runCommand(c.ANIMATE)
     wait(100)
     seen["animation_restored"] = abs(pair.PinionSolid.Placement.Rotation.Angle - start) < 1e-12
     seen["states_after_animation"] = sorted({tuple(o.State) for o in doc.Objects})
+
     export_dir = os.path.join(os.path.dirname(OUT), "export")
     os.makedirs(export_dir)
     QtGui.QFileDialog.getExistingDirectory = staticmethod(lambda *a, **k: export_dir)
     asked = []
     QtGui.QMessageBox.question = staticmethod(lambda *a, **k: asked.append(a[2]) or QtGui.QMessageBox.Yes)
-    Gui.runCommand(gui_commands.EXPORT)
+    Gui.runCommand(c.EXPORT)
     seen["exported"] = sorted(os.listdir(export_dir))
-    first = os.path.getmtime(os.path.join(export_dir, "gear_pair.json"))
-    wait(50)
-    Gui.runCommand(gui_commands.EXPORT)
+    json_path = os.path.join(export_dir, "gear_pair.json")
+    with open(json_path, "w") as f:
+        f.write("stale")  # what a second export must replace
+    Gui.runCommand(c.EXPORT)
     seen["export_asked_to_replace"] = asked
-    seen["export_replaced"] = os.path.getmtime(os.path.join(export_dir, "gear_pair.json")) >= first
+    with open(json_path) as f:
+        seen["export_replaced"] = f.read() != "stale"
+    return seen
 
-    # the preferences page saves the defaults a new pair's panel starts from
-    from gearwb.preferences_page import GearPairPreferencesPage
 
+@step
+def preferences():
+    """The preferences page saves the defaults a new pair's panel starts from."""
+    from gearwb.gui.preferences_page import GearPairPreferencesPage
+
+    new_document("Preferences")
     page = GearPairPreferencesPage()
     page.loadSettings()
-    page.module.setValue(3.5)
-    page.source.setCurrentIndex(page.source.findText("None"))
+    page.editors["Module"].setValue(3.5)
+    source = page.editors["BacklashSource"]
+    source.setCurrentIndex(source.findText("None"))
     page.saveSettings()
-    Gui.runCommand(gui_commands.SPUR_GEAR_PAIR)
+    Gui.runCommand(commands().SPUR_GEAR_PAIR)
     wait(200)
-    seen["panel_from_preferences"] = [editor("Module").value(), editor("BacklashSource").currentText()]
+    seen = [editor("Module").value(), editor("BacklashSource").currentText()]
     press(QtGui.QDialogButtonBox.Cancel)
-    page.module.setValue(2.0)
-    page.source.setCurrentIndex(page.source.findText("Model"))
-    page.saveSettings()
+    from gearwb.app.preferences import forget_defaults
 
-    # cancel leaves the document untouched
-    count = len(doc.Objects)
-    Gui.runCommand(gui_commands.SPUR_GEAR_PAIR)
-    wait(200)
-    editor("GearTeeth").setValue(77)
-    press(QtGui.QDialogButtonBox.Cancel)
-    seen["cancel_untouched"] = len(doc.Objects) == count and panel() is None
+    forget_defaults()
+    return {"panel_from_preferences": seen}
 
-    # one undo step takes the edit back, another the insertion
-    doc.undo()
-    doc.recompute()
-    seen["after_undo_teeth"] = pair.PinionTeeth
-    doc.undo()
-    doc.recompute()
-    seen["after_second_undo_objects"] = len(doc.Objects)
-    seen["report_view"] = report_view_text()
+
+@step
+def delete_pair():
+    """Deleting the pair the way a user does (Std_Delete) runs the view provider's
+    onDelete, which takes its children with it."""
+    doc = new_document("Delete")
+    pair = made_pair(doc)
+    names = [o.Name for o in doc.Objects]
+    Gui.Selection.clearSelection()
+    Gui.Selection.addSelection(pair)
+    asked = []
+    timer = answer_dialogs(QtGui.QMessageBox.Yes, asked)
+    Gui.runCommand("Std_Delete")
+    wait(300)
+    timer.stop()
+    return {"before": names, "after": [o.Name for o in doc.Objects], "asked": asked}
+
+
+@step
+def old_gui_file():
+    """A file saved in the GUI by gearwb 0.1 (gearwb.viewprovider, the old path):
+    its view provider comes back, with its icon, colours and panel."""
+    import shutil
+    import tempfile
+
+    fixtures = os.path.join(os.path.dirname(os.path.abspath(__file__)), "fixtures")
+    path = os.path.join(tempfile.mkdtemp(), "old.FCStd")
+    shutil.copy(os.path.join(fixtures, "pair-gearwb-0.1-gui.FCStd"), path)
+    doc = App.openDocument(path)
+    wait(300)
+    pair = pair_of(doc)
+    seen = {"proxy": type(pair.ViewObject.Proxy).__module__ + "." + type(pair.ViewObject.Proxy).__name__,
+            "colours": [list(pair.PinionSolid.ViewObject.ShapeColor[:3]),
+                        list(pair.GearSolid.ViewObject.ShapeColor[:3])]}
+    _, item = tree_item(pair.Label)
+    seen["tree_icon"] = nearest_icon(item, status_icons())
+    seen["tree_children"] = [item.child(i).text(0) for i in range(item.childCount())]
+    Gui.ActiveDocument.setEdit(pair.Name, 0)
+    wait(300)
+    seen["panel_teeth"] = panel() is not None and [editor("PinionTeeth").value(), editor("GearTeeth").value()]
+    editor("GearTeeth").setValue(30)
+    press(QtGui.QDialogButtonBox.Ok)
+    wait(300)
+    seen["edited"] = {"GearTeeth": pair.GearTeeth, "count": pair.GearSketch.GeometryCount,
+                      "states": sorted({tuple(o.State) for o in doc.Objects})}
+    pair.PinionSolid.ViewObject.ShapeColor = (1.0, 0.0, 0.0)
+    doc.save()
+    App.closeDocument(doc.Name)
+    doc = App.openDocument(path)
+    wait(300)
+    seen["user_colour_after_reopen"] = list(pair_of(doc).PinionSolid.ViewObject.ShapeColor[:3])
+    return seen
 
 
 def save_window(path):
@@ -268,16 +419,30 @@ def double_click(widget, pos):
         wait(20)
 
 
+def tidy_up():
+    """Between steps: no panel left open, no document left over."""
+    if Gui.Control.activeDialog():
+        Gui.Control.closeDialog()
+    for name in list(App.listDocuments()):
+        App.closeDocument(name)
+    wait(100)
+
+
 def run():
-    code = 0
-    try:
-        session()
-    except Exception:
-        seen["exception"] = traceback.format_exc()
-        code = 1
+    seen = {}
+    for fn in STEPS:
+        try:
+            seen[fn.__name__] = fn()
+        except Exception:
+            seen[fn.__name__] = {"exception": traceback.format_exc()}
+        try:
+            tidy_up()
+        except Exception:
+            seen.setdefault("tidy_up", []).append(traceback.format_exc())
+    seen["report_view"] = report_view_text()
     with open(OUT, "w") as f:
         json.dump(seen, f, indent=1, default=str)
-    os._exit(code)
+    os._exit(0)
 
 
 QtCore.QTimer.singleShot(500, run)

@@ -1,6 +1,8 @@
-"""A document saved by FreeCAD 0.20 (tests/fixtures, made by make_fixture.py)
-opens, recomputes and gives the same results and geometry on the FreeCAD that
-runs the tests, 0.20 or 1.0."""
+"""Documents saved before: by FreeCAD 0.20 (tests/fixtures, made by
+make_fixture.py), and in the GUI by gearwb 0.1, whose flat layout named the
+proxies gearwb.feature.SpurGearPair and gearwb.viewprovider.ViewProviderSpurGearPair.
+Each opens, recomputes and gives the same results and geometry on the FreeCAD
+that runs the tests (0.20, 1.0 or 1.1), edits, and saves under today's names."""
 from __future__ import annotations
 
 import json
@@ -8,10 +10,12 @@ import os
 import shutil
 
 import subprocess
+import zipfile
 
 import pytest
 
 import gearwb  # noqa: F401 (a plain Python process must import gearwb before opening a pair)
+from gearwb.app.quantities import plain
 from conftest import ROOT
 
 FIXTURES = os.path.join(ROOT, "tests", "fixtures")
@@ -27,7 +31,7 @@ def test_020_document_opens_recomputes_and_agrees(App, tmp_path):
         assert pair.Proxy.__class__.__name__ == "SpurGearPair"
         saved = {n: getattr(pair, n) for n in ("CentreDistance", "WorkingPressureAngle", "ContactRatio",
                                                "Backlash", "PinionSpan", "GearTipLimit", "Status")}
-        saved = {n: (v.Value if hasattr(v, "Value") else v) for n, v in saved.items()}
+        saved = {n: plain(v) for n, v in saved.items()}
         saved_findings = list(pair.Findings)
         for obj in doc.Objects:
             obj.touch()
@@ -35,7 +39,7 @@ def test_020_document_opens_recomputes_and_agrees(App, tmp_path):
         assert all(o.State == ["Up-to-date"] for o in doc.Objects), [(o.Name, o.State) for o in doc.Objects]
         for name, value in saved.items():
             now = getattr(pair, name)
-            now = now.Value if hasattr(now, "Value") else now
+            now = plain(now)
             assert now == (pytest.approx(value, rel=1e-12) if isinstance(value, float) else value), name
         assert list(pair.Findings) == saved_findings
         for solid, volume in zip((pair.PinionSolid, pair.GearSolid), measured["volumes"]):
@@ -66,3 +70,41 @@ def test_020_document_opens_in_freecadcmd_with_the_workbench_installed(tmp_path)
     run = subprocess.run(["freecadcmd", "-c", probe], capture_output=True, text=True, timeout=180,
                          env=dict(os.environ, FREECAD_USER_HOME=str(home), PYTHONPATH=""), cwd=str(tmp_path))
     assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
+
+
+OLD_FILES = ["pair-freecad-0.20", "pair-gearwb-0.1-gui"]
+
+
+@pytest.mark.parametrize("name", OLD_FILES)
+def test_old_layout_document_opens_recomputes_edits_and_resaves(App, tmp_path, name):
+    path = str(tmp_path / f"{name}.FCStd")
+    shutil.copy(os.path.join(FIXTURES, f"{name}.FCStd"), path)
+    with zipfile.ZipFile(path) as z:  # the file really names the old module
+        assert b'module="gearwb.feature"' in z.read("Document.xml")
+    measured = json.load(open(os.path.join(FIXTURES, f"{name}.json")))
+    doc = App.openDocument(path)
+    try:
+        pair = doc.getObject("SpurGearPair")
+        assert type(pair.Proxy).__module__ == "gearwb.app.feature"
+        for obj in doc.Objects:
+            obj.touch()
+        doc.recompute()
+        assert all(o.State == ["Up-to-date"] for o in doc.Objects), [(o.Name, o.State) for o in doc.Objects]
+        for solid, volume in zip((pair.PinionSolid, pair.GearSolid), measured["volumes"]):
+            assert solid.Shape.Volume == pytest.approx(volume, rel=1e-7)
+        teeth = pair.GearTeeth
+        pair.GearTeeth = teeth + 3
+        doc.recompute()
+        assert pair.GearSketch.GeometryCount == 6 * (teeth + 3) + 4
+        assert all(o.State == ["Up-to-date"] for o in doc.Objects)
+        again = str(tmp_path / "resaved.FCStd")
+        doc.saveAs(again)
+    finally:
+        App.closeDocument(doc.Name)
+    with zipfile.ZipFile(again) as z:
+        assert b'module="gearwb.app.feature"' in z.read("Document.xml")
+    reopened = App.openDocument(again)
+    try:
+        assert reopened.getObject("SpurGearPair").GearTeeth == teeth + 3
+    finally:
+        App.closeDocument(reopened.Name)

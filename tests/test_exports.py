@@ -11,10 +11,12 @@ import Part
 import pytest
 
 import gearwb
-from gearwb.errors import GearExportError
-from gearwb.exports import (DEFLECTION_MM, JSON_SCHEMA, export_dxf, export_equations, export_json,
-                            export_points, export_step, export_svg)
-from gearwb.feature import INPUTS, RESULTS
+from gearwb.core.errors import GearExportError
+from gearwb.app.exports import (DEFLECTION_MM, JSON_SCHEMA, export_dxf, export_equations, export_json,
+                                export_points, export_step, export_svg)
+from gearwb.app.quantities import plain
+from gearwb.core.input_schema import INPUTS
+from gearwb.core.result_schema import RESULTS
 
 
 @pytest.fixture
@@ -23,14 +25,13 @@ def pair(doc):
 
 
 def value_of(pair, name):
-    v = getattr(pair, name)
-    return v.Value if hasattr(v, "Value") else v
+    return plain(getattr(pair, name))
 
 
 def test_json_has_every_input_and_result(pair, tmp_path):
     data = json.load(open(export_json(pair, str(tmp_path / "p.json"))))
     assert data["schema"] == JSON_SCHEMA and data["schema_version"] == 1
-    assert set(data["inputs"]) == set(INPUTS) | {"MakeSolids"}
+    assert set(data["inputs"]) == {s.name for s in INPUTS} | {"MakeSolids"}
     assert set(data["results"]) == set(RESULTS)
     for group in ("inputs", "results"):
         for name, entry in data[group].items():
@@ -50,7 +51,7 @@ def test_equations_file_reads_back(pair, tmp_path):
     assert found["Module"] == ("2.0", "mm") and found["PinionTeeth"] == ("17", None)
     assert float(found["CentreDistance"][0]) == pytest.approx(pair.CentreDistance.Value, abs=1e-12)
     assert found["Status"][0] == '"Warning"'
-    assert set(found) >= set(INPUTS) | (set(RESULTS) - {"Findings"})
+    assert set(found) >= {s.name for s in INPUTS} | (set(RESULTS) - {"Findings"})
 
 
 def read_points(path):

@@ -9,6 +9,7 @@ import FreeCAD as App
 import pytest
 
 import gearwb
+from gearwb.app.quantities import plain
 from conftest import ROOT, reopen
 from gear_measure import max_radius
 
@@ -131,7 +132,7 @@ def test_results_read_only_and_named_as_the_contract(pair):
     assert (pair.PinionCutter, pair.GearCutter) == ("#6", "#3")
     assert pair.PinionSpanTeeth == 3
     assert pair.RecommendedBacklashMin.Value == pytest.approx(0.08)
-    for name in gearwb.inputs.PROPERTY_FIELDS:
+    for name in gearwb.GearPairInputs().as_properties():
         assert pair.getDocumentationOfProperty(name)
 
 
@@ -212,14 +213,14 @@ def test_save_close_reopen_same_inputs_results_geometry(doc, tmp_path):
     props = {n: p.getPropertyByName(n) for n in p.PropertiesList
              if p.getGroupOfProperty(n) in ("Results", "Gear pair", "Basic rack", "Profile shift",
                                             "Backlash", "Solids")}
-    props = {n: (v.Value if hasattr(v, "Value") else v) for n, v in props.items()}
+    props = {n: plain(v) for n, v in props.items()}
     geometry = (p.PinionSolid.Shape.Volume, p.GearSolid.Shape.Volume, centre_of(p.GearSolid))
     again = reopen(App, doc, tmp_path / "pair.FCStd")
     try:
         q = again.getObject("SpurGearPair")
         for n, v in props.items():
             got = q.getPropertyByName(n)
-            got = got.Value if hasattr(got, "Value") else got
+            got = plain(got)
             # floats go through the file as text: equal to the last bit or next to it
             assert got == (pytest.approx(v, rel=1e-15, abs=0) if isinstance(v, float) else v), n
         assert q.PinionSketch.GearPair == q and q.GearSolid.Base == q.GearSketch

@@ -1,7 +1,9 @@
 """The workbench in the real FreeCAD GUI on a virtual screen: one session
-(gui_session.py) drives it as a user would; these tests read what it saw."""
+(gui_session.py) drives it as a user would, in independent steps; each test
+reads the step it names, and fails with that step's traceback if it raised."""
 from __future__ import annotations
 
+import json
 import os
 
 import pytest
@@ -13,13 +15,21 @@ from gui_run import ROOT, run_gui_session
 def gui(tmp_path_factory):
     shots = tmp_path_factory.mktemp("shots")
     seen, output = run_gui_session(str(shots))
+    assert seen, output[-3000:]
     return seen, output, str(shots)
+
+
+def saw(gui, name):
+    """What step ``name`` saw; its own traceback if it raised."""
+    seen = gui[0]
+    assert name in seen, f"the GUI session never ran step {name}"
+    assert "exception" not in seen[name], seen[name]["exception"]
+    return seen[name]
 
 
 def test_session_ran_without_tracebacks(gui):
     seen, output, _ = gui
-    assert seen, output[-3000:]
-    assert "exception" not in seen, seen.get("exception")
+    assert "tidy_up" not in seen, seen.get("tidy_up")
     # the GUI swallows exceptions raised in commands and panels: look for them
     for text in (output, seen["report_view"]):
         assert "Traceback" not in text, text[-3000:]
@@ -27,8 +37,8 @@ def test_session_ran_without_tracebacks(gui):
 
 
 def test_workbench_toolbar_and_command(gui):
-    seen, _, _ = gui
-    assert seen["workbench_listed"]
+    seen = saw(gui, "workbench")
+    assert seen["listed"]
     assert seen["toolbar"] == ["Spur Gear Pair", "Check mesh", "Animate mesh", "Export pair..."]
     info = seen["info"]
     assert info["menuText"] == "Spur Gear Pair" and info["toolTip"] and info["statusTip"]
@@ -42,13 +52,13 @@ def test_workbench_toolbar_and_command(gui):
 
 
 def test_command_needs_a_document(gui):
-    seen, _, _ = gui
+    seen = saw(gui, "workbench")
     assert seen["active_without_document"] is False
     assert seen["active_with_document"] is True
 
 
 def test_panel_layout_and_live_results(gui):
-    seen, _, _ = gui
+    seen = saw(gui, "insert")
     assert seen["panel_open"] and seen["folded_hidden"]
     assert seen["first_inputs"] == ["Module", "PressureAngle", "PinionTeeth", "GearTeeth"]
     assert seen["suffixes"] == [" mm", " °"]
@@ -61,43 +71,50 @@ def test_panel_layout_and_live_results(gui):
 
 
 def test_ok_creates_the_pair_in_one_undo_step(gui):
-    seen, _, _ = gui
+    seen = saw(gui, "insert")
     pair = seen["pair"]
     assert pair["Status"] == "Warning" and "interference" in pair["Label2"]
     assert (pair["Module"], pair["PinionTeeth"]) == (1.0, 13) and pair["State"] == ["Up-to-date"]
     assert pair["children"] == ["PinionSketch", "GearSketch", "PinionSolid", "GearSolid"]
     assert seen["panel_closed_after_ok"]
     assert seen["undo_names"] == ["Spur Gear Pair"]
-    assert seen["after_second_undo_objects"] == 0
+    assert seen["objects_after_undo"] == 0
 
 
-def test_tree_shows_children_and_status_icon(gui):
-    seen, _, _ = gui
+def test_tree_shows_children_status_icon_and_colours(gui):
+    seen = saw(gui, "insert")
     assert seen["tree_children"] == ["SpurGearPair_Pinion", "SpurGearPair_Gear"]
-    assert seen["tree_icon_after_insert"] == "Warning"
-    assert seen["tree_icon_after_edit"] == "OK"
+    assert seen["tree_icon"] == "Warning"
     pinion, gear = seen["pair"]["colours"]
     assert max(abs(a - b) for a, b in zip(pinion, gear)) > 0.3
 
 
-def test_double_click_reopens_the_panel_on_the_pair(gui):
-    seen, _, _ = gui
+def test_double_click_reopens_the_panel_and_ok_edits(gui):
+    seen = saw(gui, "edit_by_double_click")
+    assert seen["status_before"] == "Warning" and seen["tree_icon_before"] == "Warning"
     assert seen["reopened_module"] == 1.0
     assert seen["folded_opens"]
-    assert seen["clean"]["Status"] == "OK" and seen["clean"]["PinionTeeth"] == 20
-    assert seen["clean"]["Backlash"] == pytest.approx((0.08 + 0.13) / 2)
-    assert seen["undo_names_after_edit"] == ["Spur Gear Pair", "Spur Gear Pair"]
-    assert seen["after_undo_teeth"] == 13
+    assert seen["after"]["Status"] == "OK" and seen["after"]["PinionTeeth"] == 20
+    assert seen["after"]["Backlash"] == pytest.approx((0.08 + 0.13) / 2)
+    assert seen["tree_icon_after"] == "OK"
+    assert seen["undo_names"] == ["Spur Gear Pair"]
+    assert seen["teeth_after_undo"] == 13
 
 
-def test_cancel_leaves_the_document_untouched(gui):
-    seen, _, _ = gui
-    assert seen["cancel_untouched"]
+def test_cancel_on_an_edited_pair_restores_it(gui):
+    seen = saw(gui, "edit_then_cancel")
+    assert seen["opened"] and seen["closed"]
+    assert seen["after"] == seen["before"] and seen["module"] == 2.0
+    assert seen["states"] == [["Up-to-date"]]
+
+
+def test_cancel_on_a_new_pair_leaves_the_document_untouched(gui):
+    seen = saw(gui, "insert_then_cancel")
+    assert seen == {"objects": 0, "closed": True, "undo_names": []}
 
 
 def test_preferences_page_sets_the_panels_defaults(gui):
-    seen, _, _ = gui
-    assert seen["panel_from_preferences"] == [3.5, "None"]
+    assert saw(gui, "preferences")["panel_from_preferences"] == [3.5, "None"]
 
 
 def test_screenshots_saved(gui):
@@ -111,14 +128,14 @@ def test_screenshots_saved(gui):
 
 
 def test_mesh_check_animation_and_export_commands(gui):
-    seen, _, _ = gui
-    assert seen["pair_commands_active"] == [True, True, True]
-    assert "backlash over the cycle" in seen["mesh_dialog"]
-    assert seen["mesh_plot_width"] > 300
-    lines = seen["mesh_check_property"]
-    assert lines[0].startswith("inputs: ") and lines[1] == "overlap: no"
-    # the clean pair: recommended backlash 0.105 mm measured at every step
-    assert "0.105000-0.105000 mm" in lines[2]
+    seen = saw(gui, "mesh_check_animation_export")
+    assert seen["active"] == [True, True, True]
+    assert "backlash over the cycle" in seen["dialog"]
+    assert seen["plot_width"] > 300
+    record = seen["record"]
+    assert record["for_these_inputs"] and record["overlap"] is False
+    # the recommended backlash, 0.105 mm, measured at every step
+    assert "0.105000-0.105000 mm" in record["summary"][0]
     assert seen["animation_turned_deg"] > 3
     assert seen["animation_restored"] and seen["states_after_animation"] == [["Up-to-date"]]
     assert seen["exported"] == sorted(["gear_pair.json", "gear_pair_equations.txt", "gear_pair.dxf",
@@ -126,3 +143,23 @@ def test_mesh_check_animation_and_export_commands(gui):
                                        "gear_pair.step"])
     assert len(seen["export_asked_to_replace"]) == 1 and "exists" in seen["export_asked_to_replace"][0]
     assert seen["export_replaced"]
+
+
+def test_deleting_the_pair_takes_its_children(gui):
+    seen = saw(gui, "delete_pair")
+    assert sorted(seen["before"]) == sorted(["SpurGearPair", "PinionSketch", "GearSketch",
+                                             "PinionSolid", "GearSolid"])
+    assert seen["after"] == []
+
+
+def test_a_file_saved_by_gearwb_01_in_the_gui_opens_with_its_view_provider(gui):
+    seen = saw(gui, "old_gui_file")
+    assert seen["proxy"] == "gearwb.gui.viewprovider.ViewProviderSpurGearPair"
+    measured = json.load(open(os.path.join(ROOT, "tests", "fixtures", "pair-gearwb-0.1-gui.json")))
+    for got, saved in zip(seen["colours"], measured["colours"]):
+        assert got == pytest.approx(saved, abs=1 / 255)  # the file keeps 8 bits a channel
+    assert seen["tree_icon"] == "OK" and len(seen["tree_children"]) == 2
+    assert seen["panel_teeth"] == [14, 23]
+    assert seen["edited"] == {"GearTeeth": 30, "count": 6 * 30 + 4, "states": [["Up-to-date"]]}
+    # a colour the user chose stays through save and reopen
+    assert seen["user_colour_after_reopen"] == pytest.approx([1.0, 0.0, 0.0], abs=1 / 255)

@@ -7,8 +7,8 @@ import math
 import pytest
 
 import gearwb
-from gearwb.mesh_check import check_mesh, record_on_pair
-from gearwb.mesh_plot import plot_mesh_check
+from gearwb.app.mesh_check import check_mesh, record_on_pair
+from gearwb.app.mesh_plot import plot_mesh_check
 
 UM = 1e-3
 

@@ -1,21 +1,41 @@
-"""The defaults a user keeps, in the workbench's parameter group."""
+"""The defaults a user keeps, in a parameter group: a scratch group here, so the
+test neither reads nor changes the preferences of whoever runs it."""
 from __future__ import annotations
 
-from gearwb.preferences import PARAM_PATH, save_defaults, saved_defaults
+import os
+
+import pytest
+
+from gearwb.app.preferences import forget_defaults, save_defaults, saved_defaults
+
+DEFAULTS = {"Module": 2.0, "PressureAngle": 20.0, "BacklashSource": "Model", "MakeSolids": True}
 
 
-def test_defaults_round_trip_and_fall_back(App):
-    group = App.ParamGet(PARAM_PATH)
-    try:
-        assert saved_defaults() == {"Module": 2.0, "PressureAngle": 20.0, "BacklashSource": "Model",
-                                    "MakeSolids": True}
-        save_defaults(2.5, 25.0, "Recommended", False)
-        assert saved_defaults() == {"Module": 2.5, "PressureAngle": 25.0,
-                                    "BacklashSource": "Recommended", "MakeSolids": False}
-        group.SetString("BacklashSource", "Guesswork")  # a hand-edited file
-        assert saved_defaults()["BacklashSource"] == "Model"
-    finally:
-        for name in ("Module", "PressureAngle"):
-            group.RemFloat(name)
-        group.RemString("BacklashSource")
-        group.RemBool("MakeSolids")
+@pytest.fixture
+def scratch(App):
+    path = f"User parameter:BaseApp/Preferences/Mod/gearwb-test-{os.getpid()}"
+    yield path
+    forget_defaults(path)
+    App.ParamGet("User parameter:BaseApp/Preferences/Mod").RemGroup(path.rsplit("/", 1)[1])
+
+
+def test_nothing_saved_gives_the_design_notes_defaults(scratch):
+    assert saved_defaults(scratch) == DEFAULTS
+
+
+def test_saved_defaults_round_trip(scratch):
+    save_defaults({"Module": 2.5, "PressureAngle": 25.0, "BacklashSource": "Recommended",
+                   "MakeSolids": False}, scratch)
+    assert saved_defaults(scratch) == {"Module": 2.5, "PressureAngle": 25.0,
+                                       "BacklashSource": "Recommended", "MakeSolids": False}
+
+
+def test_a_choice_no_longer_offered_falls_back(App, scratch):
+    App.ParamGet(scratch).SetString("BacklashSource", "Guesswork")  # a hand-edited file
+    assert saved_defaults(scratch)["BacklashSource"] == "Model"
+
+
+def test_forget_brings_the_defaults_back(scratch):
+    save_defaults({"Module": 7.0}, scratch)
+    forget_defaults(scratch)
+    assert saved_defaults(scratch) == DEFAULTS

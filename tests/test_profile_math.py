@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from gearwb import GearGeometryError, design_pair
-from gearwb.curves import Arc, BSpline, rotation
-from gearwb.profile import FIT_TOLERANCE_MM, wheel_profile
+from gearwb.core.curves import Arc, BSpline, rotation
+from gearwb.core.profile import FIT_TOLERANCE_MM, wheel_profile
 
 
 def outline(**inputs):
@@ -58,7 +58,7 @@ def test_fillet_meets_root_arc_tangentially():
 
 
 def test_full_round_rack_leaves_no_root_arc():
-    from gearwb.inputs import max_root_fillet_factor
+    from gearwb.core.inputs import max_root_fillet_factor
 
     rho = max_root_fillet_factor(math.radians(20), 1.25)
     _, _, p = outline(RootFilletFactor=rho, BacklashSource="None")

@@ -11,7 +11,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import gearwb
-from gearwb.errors import GearError
+from gearwb.app.quantities import plain
+from gearwb.core.errors import GearError
 from gear_measure import max_radius, min_radius
 
 finite = dict(allow_nan=False, allow_infinity=False)
@@ -54,11 +55,10 @@ def test_random_inputs_build_or_fail_clearly(shared, inputs):
     for name, value in values.items():
         setattr(pair, name, value)
     doc.recompute()
-    stored = {n: (getattr(pair, n).Value if hasattr(getattr(pair, n), "Value") else getattr(pair, n))
-              for n in values}
+    stored = {n: plain(getattr(pair, n)) for n in values}
     try:
         d = gearwb.design_pair(**stored)
-        from gearwb.profile import wheel_profile
+        from gearwb.core.profile import wheel_profile
 
         for w in d.wheels:
             wheel_profile(d, w)
@@ -81,21 +81,36 @@ def test_random_inputs_build_or_fail_clearly(shared, inputs):
         assert signature(pair) == before
 
 
-def test_document_still_saves_and_reopens_after_the_storm(shared, tmp_path):
-    doc, pair = shared
-    for name, value in gearwb.GearPairInputs().as_properties().items():
-        setattr(pair, name, value)
-    doc.recompute()
-    path = tmp_path / "after.FCStd"
-    doc.saveAs(str(path))
-    copy = tmp_path / "copy.FCStd"
-    copy.write_bytes(path.read_bytes())
-    again = App.openDocument(str(copy))
+# valid, invalid and unbuildable edits, as the storm makes them, in a fixed order
+EDITS = [{"PinionTeeth": 2}, {"PinionTeeth": 13, "GearTeeth": 17, "Module": 1.0},
+         {"PressureAngle": 60.0}, {"PressureAngle": 25.0, "PinionProfileShift": 1.2, "PinionTeeth": 8},
+         {"BacklashSource": "Custom", "CustomBacklash": -0.1}, {"CustomBacklash": 0.3},
+         {"BacklashBy": "CentreDistance", "GearProfileShift": -0.4}]
+
+
+def test_document_saves_and_reopens_after_bad_and_good_edits(tmp_path):
+    doc = App.newDocument("gearwb_after_edits")
     try:
-        p = again.getObject(pair.Name)
+        pair = gearwb.make_spur_gear_pair(doc, MakeSolids=False)
+        for edit in EDITS:
+            for name, value in edit.items():
+                setattr(pair, name, value)
+            doc.recompute()
+        for name, value in gearwb.GearPairInputs().as_properties().items():
+            setattr(pair, name, value)
+        doc.recompute()
+        path = tmp_path / "after.FCStd"
+        doc.saveAs(str(path))
+        expected = signature(pair)
+    finally:
+        App.closeDocument(doc.Name)
+    again = App.openDocument(str(path))
+    try:
+        p = again.getObject("SpurGearPair")
         p.touch()
         again.recompute()
-        assert p.Status == "Warning" and all(o.State == ["Up-to-date"] for o in again.Objects)
-        assert signature(p) == signature(pair)
+        assert p.Status == gearwb.design_pair().status
+        assert all(o.State == ["Up-to-date"] for o in again.Objects)
+        assert signature(p) == expected
     finally:
         App.closeDocument(again.Name)

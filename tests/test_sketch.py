@@ -10,8 +10,8 @@ import Part
 import pytest
 
 from gearwb import GearError, design_pair
-from gearwb.profile import wheel_profile
-from gearwb.sketch import part_geometry, write_wheel_sketch
+from gearwb.core.profile import wheel_profile
+from gearwb.app.sketch import part_geometry, write_wheel_sketch
 from gear_measure import crossings, line_crossings, max_radius, min_radius, polar, thickness_at
 
 SIZE_TOL = 1e-6      # 1 nm: a hundred times tighter than the 0.1 um asked for
@@ -191,6 +191,7 @@ def test_undercut_wheel_builds_and_shows_the_undercut(doc):
     assert Part.Face(sk.Shape.Wires[0]).isValid()
     # just above the base circle the tooth is thinner than the involute tooth:
     # the fillet has cut into the involute
+
     def involute_thickness(d, r):
         a, w = d.inputs.pressure_angle_rad, d.pinion
         s = d.inputs.module_mm * math.pi / 2 - w.thinning

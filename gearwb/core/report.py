@@ -6,7 +6,7 @@ import math
 import numpy as np
 
 from .cutters import cutter_label
-from .design import PairDesign
+from .model import PairDesign
 from .sweep import sweep
 
 # The modules of the paper's Table 2, in its order.

@@ -10,8 +10,10 @@ import math
 import os
 from typing import Any, Iterator
 
-from .errors import GearExportError
-from .feature import INPUTS, RESULTS, WHEELS
+from ..core.errors import GearExportError
+from ..core.input_schema import INPUTS, MAKE_SOLIDS
+from ..core.result_schema import RESULTS, WHEELS
+from .quantities import plain
 
 JSON_SCHEMA = "gearwb.spur-gear-pair"
 JSON_SCHEMA_VERSION = 1
@@ -45,17 +47,15 @@ UNITS = {"App::PropertyAngle": "deg", "App::PropertyLength": "mm", "App::Propert
 
 def _plain(pair: Any, name: str) -> tuple[Any, str]:
     """(number or text, unit) of one of the pair's properties, the unit from its type."""
-    value = getattr(pair, name)
-    if hasattr(value, "Value"):
-        value = value.Value
-    elif isinstance(value, (list, tuple)):
+    value = plain(getattr(pair, name))
+    if isinstance(value, (list, tuple)):
         value = list(value)
     return value, UNITS.get(pair.getTypeIdOfProperty(name), "")
 
 
 def parameters(pair: Any) -> dict[str, dict[str, tuple[Any, str]]]:
     """{"inputs": {name: (value, unit)}, "results": {...}} from the pair's properties."""
-    names = {"inputs": list(INPUTS) + ["MakeSolids"], "results": list(RESULTS)}
+    names = {"inputs": [s.name for s in (*INPUTS, MAKE_SOLIDS)], "results": list(RESULTS)}
     return {group: {n: _plain(pair, n) for n in props} for group, props in names.items()}
 
 
@@ -211,10 +211,6 @@ def export_svg(pair: Any, path: str, overwrite: bool = False) -> str:
     with _writing(path, overwrite) as f:
         f.write(text)
     return path
-
-
-EXPORTERS = {".json": export_json, ".txt": export_equations, ".step": export_step,
-             ".stp": export_step, ".dxf": export_dxf, ".svg": export_svg}
 
 
 def export_all(pair: Any, folder: str, overwrite: bool = False) -> dict[str, str]:

@@ -7,35 +7,30 @@ numbers that decided them.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Callable, Iterable, Iterator
+from typing import Callable, Iterable, Iterator
 
+from . import verdicts as v
 from .cutters import cutter_label, cutter_range
 from .findings import Finding, Level
 from .inputs import BacklashSource
-
-if TYPE_CHECKING:
-    from .design import PairDesign
-
-CONTACT_RATIO_WARN = 1.2
-TIP_THICKNESS_WARN_MODULES = 0.2
-PRESSURE_ANGLE_USUAL_DEG = (14.5, 30.0)
+from .model import PairDesign
 
 
-def run_checks(d: "PairDesign") -> Iterator[Finding]:
+def run_checks(d: PairDesign) -> Iterator[Finding]:
     for check in CHECKS:
         yield from check(d)
 
 
-def _pressure_angle(d: "PairDesign") -> Iterable[Finding]:
+def _pressure_angle(d: PairDesign) -> Iterable[Finding]:
     a = d.inputs.pressure_angle_deg
-    low, high = PRESSURE_ANGLE_USUAL_DEG
-    if not low <= a <= high:
+    low, high = v.PRESSURE_ANGLE_USUAL_DEG
+    if v.unusual_pressure_angle(a):
         yield Finding(Level.WARNING, "pressure-angle",
                       f"pressure angle {a:g} deg is outside the usual {low:g}-{high:g} deg; "
                       "no standard cutters exist for it")
 
 
-def _root_fillet(d: "PairDesign") -> Iterable[Finding]:
+def _root_fillet(d: PairDesign) -> Iterable[Finding]:
     asked = d.inputs.root_fillet_factor
     if d.root_fillet_factor < asked:
         yield Finding(Level.WARNING, "root-fillet",
@@ -45,9 +40,9 @@ def _root_fillet(d: "PairDesign") -> Iterable[Finding]:
                       f"{d.root_fillet_factor:.4f} m (set at most that to silence this)")
 
 
-def _min_teeth(d: "PairDesign") -> Iterable[Finding]:
+def _min_teeth(d: PairDesign) -> Iterable[Finding]:
     small = min(d.wheels, key=lambda w: w.teeth)
-    if small.teeth < d.min_pinion_teeth:
+    if v.fewer_than_min_teeth(small.teeth, d.min_pinion_teeth):
         yield Finding(Level.WARNING, "min-teeth",
                       f"{small.name.lower()} has {small.teeth} teeth, fewer than "
                       f"z_min = {d.min_pinion_teeth:.2f} (eq. 2, u = "
@@ -55,16 +50,16 @@ def _min_teeth(d: "PairDesign") -> Iterable[Finding]:
                       "for standard teeth free of interference")
 
 
-def _interference(d: "PairDesign") -> Iterable[Finding]:
+def _interference(d: PairDesign) -> Iterable[Finding]:
     for wheel, mate in ((d.gear, d.pinion), (d.pinion, d.gear)):
-        if wheel.tip_radius > wheel.tip_limit_radius + 1e-12:
+        if v.interferes(wheel.tip_radius, wheel.tip_limit_radius):
             yield Finding(Level.WARNING, "interference",
                           f"{wheel.name.lower()} tip radius {wheel.tip_radius:.4f} mm exceeds "
                           f"the limit {wheel.tip_limit_radius:.4f} mm (eq. 6-8): it digs "
                           f"into the {mate.name.lower()}'s flank below its base circle")
 
 
-def _backlash(d: "PairDesign") -> Iterable[Finding]:
+def _backlash(d: PairDesign) -> Iterable[Finding]:
     i = d.inputs
     yield Finding(Level.INFO, "backlash",
                   f"backlash {d.backlash:.4f} mm ({i.backlash_source.value}, by "
@@ -79,13 +74,13 @@ def _backlash(d: "PairDesign") -> Iterable[Finding]:
     low, high = d.recommended_backlash
     yield Finding(Level.INFO, "recommended-backlash",
                   f"recommended {low:.4f}-{high:.4f} mm ({d.recommended_source})")
-    if d.backlash > 0 and not low - 1e-12 <= d.backlash <= high + 1e-12:
+    if d.backlash > 0 and not v.backlash_in_range(d.backlash, low, high):
         yield Finding(Level.WARNING, "backlash-range",
                       f"backlash {d.backlash:.4f} mm is outside the recommended "
                       f"{low:.4f}-{high:.4f} mm")
 
 
-def _cutters(d: "PairDesign") -> Iterable[Finding]:
+def _cutters(d: PairDesign) -> Iterable[Finding]:
     for w in d.wheels:
         if w.cutter:
             yield Finding(Level.INFO, "cutter",
@@ -97,50 +92,51 @@ def _cutters(d: "PairDesign") -> Iterable[Finding]:
                           "(the set starts at 12); generate it")
 
 
-def _undercut(d: "PairDesign") -> Iterable[Finding]:
+def _undercut(d: PairDesign) -> Iterable[Finding]:
     for w in d.wheels:
-        if w.teeth < w.undercut_limit_teeth - 1e-9:
+        if v.undercut(w.teeth, w.undercut_limit_teeth):
             yield Finding(Level.WARNING, "undercut",
                           f"{w.name.lower()} with {w.teeth} teeth and x = {w.shift:g} is "
                           f"undercut by the basic rack (needs z >= 2(k - x)/sin^2 alpha = "
                           f"{w.undercut_limit_teeth:.2f})")
 
 
-def _pointed(d: "PairDesign") -> Iterable[Finding]:
+def _pointed(d: PairDesign) -> Iterable[Finding]:
     m = d.inputs.module_mm
+    warn = v.TIP_THICKNESS_WARN_MODULES
     for w in d.wheels:
-        if w.tip_thickness <= 0:
+        if v.pointed(w.tip_thickness):
             yield Finding(Level.ERROR, "pointed",
                           f"{w.name.lower()} teeth come to a point below the tip circle "
                           f"(tip thickness {w.tip_thickness:.4f} mm): reduce its profile shift "
                           "or addendum")
-        elif w.tip_thickness < TIP_THICKNESS_WARN_MODULES * m:
+        elif v.thin_tip(w.tip_thickness, m):
             yield Finding(Level.WARNING, "thin-tip",
                           f"{w.name.lower()} tip thickness {w.tip_thickness:.4f} mm is under "
-                          f"{TIP_THICKNESS_WARN_MODULES:g} m = {TIP_THICKNESS_WARN_MODULES * m:.4f} mm")
+                          f"{warn:g} m = {warn * m:.4f} mm")
 
 
-def _contact_ratio(d: "PairDesign") -> Iterable[Finding]:
+def _contact_ratio(d: PairDesign) -> Iterable[Finding]:
     e = d.contact_ratio
-    if e < 1:
+    if v.contact_lost(e):
         yield Finding(Level.ERROR, "contact-ratio",
                       f"contact ratio {e:.4f} < 1: the mesh loses contact between tooth pairs")
-    elif e < CONTACT_RATIO_WARN:
+    elif v.low_contact_ratio(e):
         yield Finding(Level.WARNING, "low-contact-ratio",
-                      f"contact ratio {e:.4f} is under {CONTACT_RATIO_WARN:g}")
+                      f"contact ratio {e:.4f} is under {v.CONTACT_RATIO_WARN:g}")
 
 
-def _tip_clearance(d: "PairDesign") -> Iterable[Finding]:
+def _tip_clearance(d: PairDesign) -> Iterable[Finding]:
     for wheel, mate in ((d.pinion, d.gear), (d.gear, d.pinion)):
         clearance = d.centre_distance - wheel.tip_radius - mate.root_radius
-        if clearance < -1e-12:
+        if v.tip_hits_root(clearance):
             yield Finding(Level.ERROR, "tip-clearance",
                           f"{wheel.name.lower()} tip reaches {-clearance:.4f} mm past the "
                           f"{mate.name.lower()}'s root circle at centre distance "
                           f"{d.centre_distance:.4f} mm")
 
 
-CHECKS: tuple[Callable[["PairDesign"], Iterable[Finding]], ...] = (
+CHECKS: tuple[Callable[[PairDesign], Iterable[Finding]], ...] = (
     _pressure_angle, _root_fillet, _min_teeth, _interference, _backlash, _cutters, _undercut,
     _pointed, _contact_ratio, _tip_clearance,
 )

@@ -1,10 +1,14 @@
 """The workbench's commands."""
 from __future__ import annotations
 
+from typing import Any
+
 import FreeCAD as App
 import FreeCADGui as Gui
 
-from .viewprovider import icon_path
+from ..app.feature import is_gear_pair, make_spur_gear_pair
+from .icons import icon_path
+from .viewprovider import ViewProviderSpurGearPair
 
 QT_TRANSLATE_NOOP = App.Qt.QT_TRANSLATE_NOOP
 translate = App.Qt.translate
@@ -39,13 +43,16 @@ class SpurGearPairCommand:
     def Activated(self) -> None:
         from .taskpanel import SpurGearPairTaskPanel
 
-        Gui.Control.showDialog(SpurGearPairTaskPanel(doc=App.ActiveDocument))
+        Gui.Control.showDialog(SpurGearPairTaskPanel(doc=App.ActiveDocument, make_pair=make_pair_in_gui))
+
+
+def make_pair_in_gui(doc: Any, **inputs: Any) -> Any:
+    """A new pair with its view provider (icon, children, colours)."""
+    return make_spur_gear_pair(doc, view_provider=ViewProviderSpurGearPair, **inputs)
 
 
 def selected_pair():
     """The pair selected (or holding a selected child), else the document's only pair."""
-    from .feature import is_gear_pair
-
     for obj in Gui.Selection.getSelection():
         for candidate in [obj] + list(obj.InList) + [o for p in obj.InList for o in p.InList]:
             if is_gear_pair(candidate):
@@ -74,8 +81,8 @@ class CheckMeshCommand(_OnPair):
 
         from PySide import QtCore, QtGui
 
-        from .mesh_check import check_mesh, record_on_pair
-        from .mesh_plot import plot_mesh_check
+        from ..app.mesh_check import check_mesh, record_on_pair
+        from ..app.mesh_plot import plot_mesh_check
 
         pair = selected_pair()
         QtGui.QApplication.setOverrideCursor(QtCore.Qt.WaitCursor)
@@ -173,8 +180,8 @@ class ExportCommand(_OnPair):
     def Activated(self) -> None:
         from PySide import QtGui
 
-        from .errors import GearExportError
-        from .exports import export_all
+        from ..app.exports import export_all
+        from ..core.errors import GearExportError
 
         pair = selected_pair()
         folder = QtGui.QFileDialog.getExistingDirectory(Gui.getMainWindow(),

@@ -2,13 +2,13 @@
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike
+from .numeric import FloatOrArray
 
 # Fewest teeth each cutter serves, from #8 up to #1 (which cuts 135 to a rack).
 _LOWEST_TEETH = np.array([12, 14, 17, 21, 26, 35, 55, 135])
 
 
-def cutter_number(teeth: ArrayLike) -> np.ndarray:
+def cutter_number(teeth: FloatOrArray) -> FloatOrArray:
     """Cutter number 1..8 for each tooth count; 0 where no standard cutter exists (< 12)."""
     index = np.searchsorted(_LOWEST_TEETH, np.asarray(teeth), side="right")
     return np.where(index == 0, 0, 9 - index)

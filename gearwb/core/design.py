@@ -1,80 +1,22 @@
 """One spur gear pair, designed: every size and result of the design note, section 2.
 
-``design_pair(inputs)`` is the single entry point; the checks that turn the
-numbers into findings live in ``checks``.
+``design_pair(inputs)`` is the single entry point; what it returns is described
+in ``model``, and the checks that turn the numbers into findings live in ``checks``.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 from . import sizes
 from .backlash import TABLE_NAMES, model_backlash, recommended_range
 from .checks import run_checks
 from .cutters import cutter_number
 from .errors import GearInputError
-from .findings import Finding, status_of, summary_of
 from .inputs import BacklashBy, BacklashSource, GearPairInputs, max_root_fillet_factor
+from .model import PairDesign, WheelDesign
 from .involute import inv
 from .interference import min_pinion_teeth, tip_limit_radius, undercut_limit_teeth
-
-
-@dataclass(frozen=True)
-class WheelDesign:
-    """One wheel of the pair. Radii and lengths in mm, angles in radians."""
-    name: str                       # "Pinion" or "Gear"
-    teeth: int
-    shift: float                    # profile shift coefficient x
-    pitch_radius: float
-    base_radius: float
-    tip_radius: float
-    root_radius: float
-    working_pitch_radius: float
-    thinning: float                 # tooth thickness removed on the pitch circle, mm
-    tooth_thickness: float          # on the reference pitch circle, after thinning
-    half_thickness_angle: float     # half the angular tooth thickness at the pitch circle
-    tip_thickness: float
-    tip_limit_radius: float         # eq. 7: tips beyond this interfere
-    undercut_limit_teeth: float
-    cutter: int                     # 1..8, 0 for none
-    span_teeth: int
-    span: float
-
-
-@dataclass(frozen=True)
-class PairDesign:
-    inputs: GearPairInputs
-    pinion: WheelDesign
-    gear: WheelDesign
-    ratio: float
-    standard_centre_distance: float
-    centre_distance: float          # a_w, where the wheels are placed
-    working_pressure_angle: float   # rad
-    contact_ratio: float
-    path_of_contact: float
-    backlash: float                 # j_t applied, on the working pitch circle
-    model_backlash: float
-    recommended_backlash: tuple[float, float] | None
-    recommended_source: str
-    min_pinion_teeth: float         # eq. 1 / 2 for the smaller wheel
-    root_fillet_factor: float       # as built: the input, or the full-round limit below it
-    findings: tuple[Finding, ...]
-
-    @property
-    def working_pressure_angle_deg(self) -> float:
-        return math.degrees(self.working_pressure_angle)
-
-    @property
-    def status(self) -> str:
-        return status_of(self.findings)
-
-    @property
-    def summary(self) -> str:
-        return summary_of(self.findings)
-
-    @property
-    def wheels(self) -> tuple[WheelDesign, WheelDesign]:
-        return (self.pinion, self.gear)
 
 
 def design_pair(inputs: GearPairInputs | None = None, **properties: object) -> PairDesign:
@@ -116,7 +58,10 @@ def _compute(i: GearPairInputs) -> PairDesign:
     return PairDesign(
         inputs=i, pinion=pinion, gear=gear, ratio=z2 / z1,
         standard_centre_distance=a, centre_distance=a_w, working_pressure_angle=alpha_w,
-        contact_ratio=path / (math.pi * m * math.cos(alpha)), path_of_contact=path,
+        contact_ratio=float(sizes.contact_ratio(pinion.tip_radius, pinion.base_radius,
+                                                gear.tip_radius, gear.base_radius, a_w, alpha_w,
+                                                m, alpha)),
+        path_of_contact=path,
         backlash=j, model_backlash=j_model, recommended_backlash=recommended,
         recommended_source=TABLE_NAMES[int(table)],
         min_pinion_teeth=float(min_pinion_teeth(large / small, alpha, i.addendum_factor)),

@@ -19,8 +19,8 @@ from typing import Iterator
 
 import numpy as np
 
-from .curves import MIRROR_X, Arc, BSpline, Fit, Segment, fit_quintic_hermite, rotation
-from .design import PairDesign, WheelDesign
+from .curves import MIRROR_X, Arc, BSpline, CurveJet, Fit, Segment, fit_quintic_hermite, rotation
+from .model import PairDesign, WheelDesign
 from .errors import GearGeometryError
 from .involute import inv
 
@@ -33,7 +33,6 @@ class RackCutter:
     """The basic rack in the generating position for one wheel, in its own
     coordinates: u along the rolling line, v radially outward from it (mm)."""
     pitch_radius: float
-    tip_height: float      # v of the rack tip line (cuts the root circle)
     fillet_radius: float   # rho
     fillet_centre_u: float
     fillet_centre_v: float
@@ -51,7 +50,7 @@ def rack_for(d: PairDesign, w: WheelDesign) -> RackCutter:
     v_tip = (w.shift - i.dedendum_factor) * m
     v_c = v_tip + rho
     half_width = math.pi * m / 4 - (w.shift * m - v_c) * math.tan(alpha)
-    return RackCutter(w.pitch_radius, v_tip, rho, half_width - rho / math.cos(alpha), v_c, alpha)
+    return RackCutter(w.pitch_radius, rho, half_width - rho / math.cos(alpha), v_c, alpha)
 
 
 @dataclass(frozen=True)
@@ -120,12 +119,12 @@ def _roll_angle(radius: float, base_radius: float) -> float:
     return math.sqrt(max((radius / base_radius) ** 2 - 1, 0.0))
 
 
-def _involute_jet(base_radius: float, base_point_angle: float):
+def _involute_jet(base_radius: float, base_point_angle: float) -> CurveJet:
     """The upper flank: the involute unwinding clockwise from the base point at
     polar angle ``base_point_angle``, in its roll angle t."""
     turn = rotation(base_point_angle) @ MIRROR_X
 
-    def jet(t):
+    def jet(t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         c, s = np.cos(t), np.sin(t)
         f = base_radius * np.stack([c + t * s, s - t * c], axis=1)
         d1 = base_radius * np.stack([t * c, t * s], axis=1)
@@ -135,7 +134,7 @@ def _involute_jet(base_radius: float, base_point_angle: float):
     return jet
 
 
-def _fillet_jet(rack: RackCutter, to_tooth_frame: np.ndarray):
+def _fillet_jet(rack: RackCutter, to_tooth_frame: np.ndarray) -> CurveJet:
     """The trochoid that the rack's tip fillet cuts, in the fillet's normal angle
     beta (-90 deg at the root, -alpha where the fillet meets the flank).
 
@@ -146,7 +145,7 @@ def _fillet_jet(rack: RackCutter, to_tooth_frame: np.ndarray):
     """
     r, uc, vc, rho = rack.pitch_radius, rack.fillet_centre_u, rack.fillet_centre_v, rack.fillet_radius
 
-    def jet(beta):
+    def jet(beta: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         sb, cb = np.sin(beta), np.cos(beta)
         phi = (uc - vc * cb / sb) / r
         dphi = vc / (sb * sb) / r
@@ -158,10 +157,8 @@ def _fillet_jet(rack: RackCutter, to_tooth_frame: np.ndarray):
         f = q
         d1 = dq - dphi[:, None] * jq
         d2 = ddq - ddphi[:, None] * jq - 2 * dphi[:, None] * jdq - (dphi**2)[:, None] * q
-        out = []
-        for v in (f, d1, d2):
-            out.append(_rotate_rows(v, -phi) @ to_tooth_frame.T)
-        return tuple(out)
+        f, d1, d2 = (_rotate_rows(v, -phi) @ to_tooth_frame.T for v in (f, d1, d2))
+        return f, d1, d2
 
     return jet
 
@@ -171,11 +168,11 @@ def _rotate_rows(v: np.ndarray, angle: np.ndarray) -> np.ndarray:
     return np.stack([c * v[:, 0] - s * v[:, 1], s * v[:, 0] + c * v[:, 1]], axis=1)
 
 
-def _fillet_meets_involute(fillet, beta_root: float, beta_flank: float, base_radius: float,
+def _fillet_meets_involute(fillet: CurveJet, beta_root: float, beta_flank: float, base_radius: float,
                            base_point_angle: float, name: str) -> float:
     """Undercut: the fillet crosses the involute. Returns the fillet's beta at the
     crossing that bounds the tooth, the first one up from the root."""
-    def excess(beta):
+    def excess(beta: float | np.ndarray) -> np.ndarray:
         p = fillet(np.atleast_1d(beta))[0]
         radius = np.hypot(p[:, 0], p[:, 1])
         alpha_r = np.arccos(np.clip(base_radius / radius, -1, 1))

@@ -6,39 +6,39 @@ the vectorized sweep share one set of formulas. Lengths in mm, angles in radians
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike
+from .numeric import FloatOrArray
 
 from .involute import arc_inv, inv, pressure_angle_at
 
 
-def pitch_radius(m: ArrayLike, z: ArrayLike) -> np.ndarray:
+def pitch_radius(m: FloatOrArray, z: FloatOrArray) -> FloatOrArray:
     return m * z / 2
 
 
-def base_radius(m: ArrayLike, z: ArrayLike, alpha: ArrayLike) -> np.ndarray:
+def base_radius(m: FloatOrArray, z: FloatOrArray, alpha: FloatOrArray) -> FloatOrArray:
     return pitch_radius(m, z) * np.cos(alpha)
 
 
-def tip_radius(m: ArrayLike, z: ArrayLike, k: ArrayLike, x: ArrayLike) -> np.ndarray:
+def tip_radius(m: FloatOrArray, z: FloatOrArray, k: FloatOrArray, x: FloatOrArray) -> FloatOrArray:
     return pitch_radius(m, z) + (k + x) * m
 
 
-def root_radius(m: ArrayLike, z: ArrayLike, hf: ArrayLike, x: ArrayLike) -> np.ndarray:
+def root_radius(m: FloatOrArray, z: FloatOrArray, hf: FloatOrArray, x: FloatOrArray) -> FloatOrArray:
     return pitch_radius(m, z) - (hf - x) * m
 
 
-def standard_centre_distance(m: ArrayLike, z1: ArrayLike, z2: ArrayLike) -> np.ndarray:
+def standard_centre_distance(m: FloatOrArray, z1: FloatOrArray, z2: FloatOrArray) -> FloatOrArray:
     return m * (z1 + z2) / 2
 
 
-def reference_tooth_thickness(m: ArrayLike, x: ArrayLike, alpha: ArrayLike) -> np.ndarray:
+def reference_tooth_thickness(m: FloatOrArray, x: FloatOrArray, alpha: FloatOrArray) -> FloatOrArray:
     """Unthinned tooth thickness on the reference pitch circle: m (pi/2 + 2 x tan a)."""
     return m * (np.pi / 2 + 2 * x * np.tan(alpha))
 
 
-def working_pressure_angle(m: ArrayLike, z1: ArrayLike, z2: ArrayLike, x1: ArrayLike,
-                           x2: ArrayLike, alpha: ArrayLike,
-                           backlash_t: ArrayLike = 0.0) -> np.ndarray:
+def working_pressure_angle(m: FloatOrArray, z1: FloatOrArray, z2: FloatOrArray, x1: FloatOrArray,
+                           x2: FloatOrArray, alpha: FloatOrArray,
+                           backlash_t: FloatOrArray = 0.0) -> FloatOrArray:
     """Working pressure angle from the exact mesh equation
 
         inv a_w = inv a + [2 (x1 + x2) tan a + j_t cos a_w / (m cos a)] / (z1 + z2),
@@ -47,7 +47,6 @@ def working_pressure_angle(m: ArrayLike, z1: ArrayLike, z2: ArrayLike, x1: Array
     measured on the working pitch circle. Solved by Newton's method in a_w.
     Returns NaN where no positive working pressure angle exists.
     """
-    m = m
     zsum = z1 + z2
     c = inv(alpha) + 2 * (x1 + x2) * np.tan(alpha) / zsum
     d = backlash_t / (m * np.cos(alpha) * zsum)
@@ -64,50 +63,48 @@ def working_pressure_angle(m: ArrayLike, z1: ArrayLike, z2: ArrayLike, x1: Array
     return np.where(meshes, np.where(standard, alpha, aw), np.nan)
 
 
-def working_centre_distance(a: ArrayLike, alpha: ArrayLike, alpha_w: ArrayLike) -> np.ndarray:
+def working_centre_distance(a: FloatOrArray, alpha: FloatOrArray, alpha_w: FloatOrArray) -> FloatOrArray:
     return a * np.cos(alpha) / np.cos(alpha_w)
 
 
-def contact_ratio(ra1: ArrayLike, rb1: ArrayLike, ra2: ArrayLike, rb2: ArrayLike,
-                  a_w: ArrayLike, alpha_w: ArrayLike, m: ArrayLike,
-                  alpha: ArrayLike) -> np.ndarray:
+def contact_ratio(ra1: FloatOrArray, rb1: FloatOrArray, ra2: FloatOrArray, rb2: FloatOrArray,
+                  a_w: FloatOrArray, alpha_w: FloatOrArray, m: FloatOrArray,
+                  alpha: FloatOrArray) -> FloatOrArray:
     """Transverse contact ratio: length of the path of contact over the base pitch."""
     return path_of_contact(ra1, rb1, ra2, rb2, a_w, alpha_w) / (np.pi * m * np.cos(alpha))
 
 
-def path_of_contact(ra1: ArrayLike, rb1: ArrayLike, ra2: ArrayLike, rb2: ArrayLike,
-                    a_w: ArrayLike, alpha_w: ArrayLike) -> np.ndarray:
+def path_of_contact(ra1: FloatOrArray, rb1: FloatOrArray, ra2: FloatOrArray, rb2: FloatOrArray,
+                    a_w: FloatOrArray, alpha_w: FloatOrArray) -> FloatOrArray:
     """Length of the path of contact, mm."""
-    ra1, rb1, ra2, rb2 = (v for v in (ra1, rb1, ra2, rb2))
     return (np.sqrt(ra1**2 - rb1**2) + np.sqrt(ra2**2 - rb2**2)
             - a_w * np.sin(alpha_w))
 
 
-def half_thickness_angle(m: ArrayLike, z: ArrayLike, x: ArrayLike, alpha: ArrayLike,
-                         thinning: ArrayLike = 0.0) -> np.ndarray:
+def half_thickness_angle(m: FloatOrArray, z: FloatOrArray, x: FloatOrArray, alpha: FloatOrArray,
+                         thinning: FloatOrArray = 0.0) -> FloatOrArray:
     """Half the angular tooth thickness at the reference pitch circle, rad, after
     thinning the tooth by ``thinning`` mm on that circle."""
     s = reference_tooth_thickness(m, x, alpha) - thinning
     return s / (2 * pitch_radius(m, z))
 
 
-def thickness_at(radius: ArrayLike, m: ArrayLike, z: ArrayLike, x: ArrayLike,
-                 alpha: ArrayLike, thinning: ArrayLike = 0.0) -> np.ndarray:
+def thickness_at(radius: FloatOrArray, m: FloatOrArray, z: FloatOrArray, x: FloatOrArray,
+                 alpha: FloatOrArray, thinning: FloatOrArray = 0.0) -> FloatOrArray:
     """Tooth thickness (arc) at ``radius`` on the involute, mm."""
     psi = half_thickness_angle(m, z, x, alpha, thinning)
     rb = base_radius(m, z, alpha)
     return 2 * radius * (psi + inv(alpha) - inv(pressure_angle_at(radius, rb)))
 
 
-def span_teeth(z: ArrayLike, alpha: ArrayLike) -> np.ndarray:
+def span_teeth(z: FloatOrArray, alpha: FloatOrArray) -> FloatOrArray:
     """Teeth spanned for the base tangent length: k = round(z a/180deg + 0.5)."""
     return np.maximum(np.round(z * alpha / np.pi + 0.5), 1).astype(int)
 
 
-def span_length(m: ArrayLike, z: ArrayLike, k: ArrayLike, x: ArrayLike, alpha: ArrayLike,
-                thinning: ArrayLike = 0.0) -> np.ndarray:
+def span_length(m: FloatOrArray, z: FloatOrArray, k: FloatOrArray, x: FloatOrArray, alpha: FloatOrArray,
+                thinning: FloatOrArray = 0.0) -> FloatOrArray:
     """Base tangent length over k teeth, W_k = m cos a [pi (k - 0.5) + z inv a]
     + 2 x m sin a, less the thinning seen along the base tangent (thinning cos a)."""
-    m = m
     return (m * np.cos(alpha) * (np.pi * (k - 0.5) + z * inv(alpha))
             + 2 * x * m * np.sin(alpha) - thinning * np.cos(alpha))

@@ -3,62 +3,87 @@ four main inputs first, the rest folded; results and findings update as the
 user types; OK creates (or changes) the pair in one undo step."""
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Callable, Iterable, Optional
 
 import FreeCAD as App
 import FreeCADGui as Gui
 from PySide import QtCore, QtGui
 
-from .design import PairDesign, design_pair
-from .errors import GearError
-from .feature import INPUTS, ENUMS, make_spur_gear_pair, read_inputs
-from .findings import Level
-from .inputs import GearPairInputs, MAX_MODULE_MM, MAX_TEETH
-from .preferences import saved_defaults
+from ..app.feature import read_inputs
+from ..app.preferences import saved_defaults
+from ..core.design import design_pair
+from ..core.errors import GearError
+from ..core.findings import Level
+from ..core.input_schema import BY_NAME, INPUTS, MAKE_SOLIDS, InputSpec, Kind, tooltip
+from ..core.inputs import GearPairInputs
+from ..core.model import PairDesign
 
 translate = App.Qt.translate
 LEVEL_COLOURS = {Level.INFO: "#333333", Level.WARNING: "#b36b00", Level.ERROR: "#c00000"}
 MAIN = ("Module", "PressureAngle", "PinionTeeth", "GearTeeth")
 PANEL_NAME = "GearPairTaskPanel"
+SUFFIXES = {"mm": " mm", "deg": " °"}
+# make_pair(doc, MakeSolids=..., **inputs by property name) -> the new pair
+MakePair = Callable[..., Any]
 
 
-def _double(minimum: float, maximum: float, decimals: int, suffix: str = "") -> QtGui.QDoubleSpinBox:
+def editor_for(spec: InputSpec) -> QtGui.QWidget:
+    """A widget for one input, its range from the schema (a little wider than the
+    valid one, so the panel can say what is wrong instead of silently stopping)."""
+    if spec.kind is Kind.CHOICE:
+        combo = QtGui.QComboBox()
+        combo.addItems(list(spec.choices))
+        return combo
+    low, high = spec.editor_range
+    if spec.kind is Kind.TEETH:
+        whole = QtGui.QSpinBox()
+        whole.setRange(int(low), int(high))
+        return whole
     box = QtGui.QDoubleSpinBox()
-    box.setRange(minimum, maximum)
-    box.setDecimals(decimals)
-    box.setSuffix(suffix)
+    box.setRange(low, high)
+    box.setDecimals(spec.decimals)
+    box.setSuffix(SUFFIXES.get(spec.unit, ""))
     box.setKeyboardTracking(True)
     return box
 
 
-def _editor(name: str) -> QtGui.QWidget:
-    """A widget for one input, with a range a little wider than the valid one so
-    the panel can say what is wrong instead of silently stopping."""
-    if name in ENUMS:
-        box = QtGui.QComboBox()
-        box.addItems(ENUMS[name])
-        return box
-    if name in ("PinionTeeth", "GearTeeth"):
-        box = QtGui.QSpinBox()
-        box.setRange(1, 10 * MAX_TEETH)
-        return box
-    if name in ("Module", "FaceWidth", "CustomBacklash"):
-        return _double(0.0, 100 * MAX_MODULE_MM, 4, " mm")
-    if name == "PressureAngle":
-        return _double(0.0, 90.0, 3, " °")
-    return _double(-10.0, 10.0, 4)
+def editor_value(box: QtGui.QWidget) -> Any:
+    """What an input's editor holds: the choice's text, the flag, or the number."""
+    if isinstance(box, QtGui.QComboBox):
+        return box.currentText()
+    if isinstance(box, QtGui.QCheckBox):
+        return box.isChecked()
+    return box.value()
+
+
+def set_editor_value(box: QtGui.QWidget, value: Any) -> None:
+    if isinstance(box, QtGui.QComboBox):
+        box.setCurrentIndex(box.findText(value))
+    elif isinstance(box, QtGui.QCheckBox):
+        box.setChecked(bool(value))
+    else:
+        box.setValue(value)
+
+
+def input_label(name: str) -> str:
+    """``BacklashSource`` -> ``Backlash source``."""
+    return "".join(" " + c.lower() if c.isupper() else c for c in name).strip().capitalize()
 
 
 class SpurGearPairTaskPanel:
-    def __init__(self, doc: Any = None, pair: Any = None) -> None:
+    """Edits ``pair``, or with ``make_pair`` creates a new one in ``doc`` on OK."""
+
+    def __init__(self, doc: Any = None, pair: Any = None,
+                 make_pair: Optional[MakePair] = None) -> None:
         self.doc = pair.Document if pair is not None else (doc or App.ActiveDocument)
         self.pair = pair
+        self.make_pair = make_pair
         self.form = QtGui.QWidget()
         self.form.setObjectName(PANEL_NAME)
         self.form.setWindowTitle(translate("GearWB", "Spur Gear Pair"))
         self.editors: dict[str, QtGui.QWidget] = {}
         layout = QtGui.QVBoxLayout(self.form)
-        layout.addLayout(self._inputs_grid(MAIN))
+        layout.addLayout(self._inputs_grid(BY_NAME[n] for n in MAIN))
         self.more = QtGui.QToolButton()
         self.more.setObjectName("more")
         self.more.setText(translate("GearWB", "More inputs"))
@@ -67,9 +92,10 @@ class SpurGearPairTaskPanel:
         self.more.setArrowType(QtCore.Qt.RightArrow)
         layout.addWidget(self.more)
         self.folded = QtGui.QWidget()
-        self.folded.setLayout(self._inputs_grid([n for n in INPUTS if n not in MAIN]))
+        self.folded.setLayout(self._inputs_grid(s for s in INPUTS if s.name not in MAIN))
         self.make_solids = QtGui.QCheckBox(translate("GearWB", "Make solids"))
-        self.make_solids.setObjectName("MakeSolids")
+        self.make_solids.setObjectName(MAKE_SOLIDS.name)
+        self.make_solids.setToolTip(tooltip(MAKE_SOLIDS))
         self.folded.layout().addWidget(self.make_solids, len(INPUTS), 0, 1, 2)
         self.folded.setVisible(False)
         layout.addWidget(self.folded)
@@ -84,19 +110,19 @@ class SpurGearPairTaskPanel:
         layout.addWidget(self.findings)
         layout.addStretch(1)
         self._load()
-        for name, box in self.editors.items():
+        for box in self.editors.values():
             signal = box.currentIndexChanged if isinstance(box, QtGui.QComboBox) else box.valueChanged
             signal.connect(self.update)
         self.update()
 
-    def _inputs_grid(self, names) -> QtGui.QGridLayout:
+    def _inputs_grid(self, specs: Iterable[InputSpec]) -> QtGui.QGridLayout:
         grid = QtGui.QGridLayout()
-        for row, name in enumerate(names):
-            box = _editor(name)
-            box.setObjectName(name)
-            box.setToolTip(INPUTS[name][2])
-            self.editors[name] = box
-            grid.addWidget(QtGui.QLabel(translate("GearWB", _label(name))), row, 0)
+        for row, spec in enumerate(specs):
+            box = editor_for(spec)
+            box.setObjectName(spec.name)
+            box.setToolTip(tooltip(spec))
+            self.editors[spec.name] = box
+            grid.addWidget(QtGui.QLabel(translate("GearWB", input_label(spec.name))), row, 0)
             grid.addWidget(box, row, 1)
         return grid
 
@@ -106,37 +132,28 @@ class SpurGearPairTaskPanel:
 
     def _load(self) -> None:
         if self.pair is not None:
-            values = read_inputs(self.pair).as_properties()
+            values: dict[str, Any] = dict(read_inputs(self.pair).as_properties())
             make_solids = self.pair.MakeSolids
         else:
-            values = GearPairInputs().as_properties()
-            saved = saved_defaults()
-            make_solids = saved.pop("MakeSolids")
-            values.update(saved)
+            values = dict(GearPairInputs().as_properties())
+            values.update(saved_defaults())
+            make_solids = values.pop(MAKE_SOLIDS.name)
         for name, value in values.items():
-            box = self.editors[name]
-            if isinstance(box, QtGui.QComboBox):
-                box.setCurrentIndex(box.findText(value))
-            else:
-                box.setValue(value)
+            set_editor_value(self.editors[name], value)
         self.make_solids.setChecked(make_solids)
 
     def values(self) -> dict[str, Any]:
-        out: dict[str, Any] = {}
-        for name, box in self.editors.items():
-            out[name] = box.currentText() if isinstance(box, QtGui.QComboBox) else box.value()
-        return out
+        return {name: editor_value(box) for name, box in self.editors.items()}
 
     def update(self, *_: Any) -> None:
         try:
             d = design_pair(**self.values())
         except GearError as e:
             self.results.setText("")
-            self.findings.setText(f'<span style="color:{LEVEL_COLOURS[Level.ERROR]}">{_html(str(e))}</span>')
+            self.findings.setText(_coloured(Level.ERROR, str(e)))
             return
         self.results.setText(_results_html(d))
-        self.findings.setText("<br>".join(
-            f'<span style="color:{LEVEL_COLOURS[f.level]}">{_html(str(f))}</span>' for f in d.findings))
+        self.findings.setText("<br>".join(_coloured(f.level, str(f)) for f in d.findings))
 
     def accept(self) -> bool:
         values = self.values()
@@ -146,9 +163,9 @@ class SpurGearPairTaskPanel:
             return False  # the panel already says what is wrong; stay open
         self.doc.openTransaction(translate("GearWB", "Spur Gear Pair"))
         try:
-            if self.pair is None:
-                self.pair = make_spur_gear_pair(self.doc, MakeSolids=self.make_solids.isChecked(), **values)
-            else:
+            if self.pair is None and self.make_pair is not None:
+                self.pair = self.make_pair(self.doc, MakeSolids=self.make_solids.isChecked(), **values)
+            elif self.pair is not None:
                 for name, value in values.items():
                     setattr(self.pair, name, value)
                 self.pair.MakeSolids = self.make_solids.isChecked()
@@ -171,20 +188,12 @@ class SpurGearPairTaskPanel:
         return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
 
 
-def _label(name: str) -> str:
-    words, word = [], ""
-    for ch in name:
-        if ch.isupper() and word:
-            words.append(word)
-            word = ch.lower()
-        else:
-            word += ch.lower()
-    words.append(word)
-    return " ".join(words).capitalize()
-
-
 def _html(text: str) -> str:
     return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+
+
+def _coloured(level: Level, text: str) -> str:
+    return f'<span style="color:{LEVEL_COLOURS[level]}">{_html(text)}</span>'
 
 
 def _results_html(d: PairDesign) -> str:

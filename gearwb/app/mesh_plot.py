@@ -2,7 +2,7 @@
 contact over the cycle (matplotlib, which FreeCAD ships)."""
 from __future__ import annotations
 
-from .mesh_check import MeshCheck
+from ..core.mesh_result import MeshCheck
 
 
 def plot_mesh_check(check: MeshCheck, path: str, title: str = "") -> str:
@@ -14,17 +14,17 @@ def plot_mesh_check(check: MeshCheck, path: str, title: str = "") -> str:
     from matplotlib.figure import Figure
 
     matplotlib.rcParams["svg.fonttype"] = "none"  # SVG text stays text, editable
-    angles = [s.pinion_angle_deg for s in check.steps]
+    series = check.plot_series()
+    angles = series["pinion_angle_deg"]
     fig = Figure(figsize=(8, 7), tight_layout=True)
     ax1, ax2, ax3 = fig.subplots(3, 1, sharex=True)
-    ax1.plot(angles, [s.play_mm * 1e3 for s in check.steps], "o-", ms=3, label="measured")
+    ax1.plot(angles, series["play_um"], "o-", ms=3, label="measured")
     ax1.axhline(check.applied_backlash_mm * 1e3, color="k", ls="--", lw=1, label="applied")
     ax1.set_ylabel("backlash, um")
     ax1.legend(loc="best")
-    ax2.plot(angles, [e * check.working_pitch_radius_mm * 1e3 for e in check.transmission_error_rad],
-             "o-", ms=3, color="tab:red")
+    ax2.plot(angles, series["transmission_error_um"], "o-", ms=3, color="tab:red")
     ax2.set_ylabel("transmission error, um\n(arc on gear pitch circle)")
-    ax3.step(angles, [s.pairs_in_contact for s in check.steps], where="mid", color="tab:green")
+    ax3.step(angles, series["pairs_in_contact"], where="mid", color="tab:green")
     ax3.set_ylabel("tooth pairs in contact")
     ax3.set_xlabel("pinion angle, deg")
     fig.suptitle(title or "Kinematic mesh check")

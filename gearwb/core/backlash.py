@@ -6,12 +6,12 @@ name says otherwise.
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike
+from .numeric import FloatOrArray
 
 MM_PER_INCH = 25.4
 
 
-def model_backlash(module_mm: ArrayLike, pressure_angle_deg: ArrayLike) -> np.ndarray:
+def model_backlash(module_mm: FloatOrArray, pressure_angle_deg: FloatOrArray) -> FloatOrArray:
     """Eq. 9, j = f(d_p, 1/z, 1/a), in the form j = d_p / (2 z a[deg]) = m / (2 a[deg]),
     which reproduces the paper's Table 2 at 20 deg."""
     return module_mm / (2 * pressure_angle_deg)
@@ -48,17 +48,17 @@ _AGMA_MIN = np.array([[c[0] if c else np.nan for c in row] for row in AGMA_NORMA
 _AGMA_MAX = np.array([[c[1] if c else np.nan for c in row] for row in AGMA_NORMAL_IN])
 
 
-def radzevich_range(module_mm: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+def radzevich_range(module_mm: FloatOrArray) -> tuple[FloatOrArray, FloatOrArray]:
     """(min, max) mm where the module is one of the table's; NaN elsewhere."""
-    m = module_mm
+    m = np.asarray(module_mm)
     i = np.minimum(np.searchsorted(_RADZEVICH_MODULES, m), len(_RADZEVICH_MODULES) - 1)
     hit = np.abs(_RADZEVICH_MODULES[i] - m) < 1e-9
     return (np.where(hit, _RADZEVICH_RANGES[i, 0], np.nan),
             np.where(hit, _RADZEVICH_RANGES[i, 1], np.nan))
 
 
-def agma_range(module_mm: ArrayLike, centre_distance_mm: ArrayLike,
-               pressure_angle_rad: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+def agma_range(module_mm: FloatOrArray, centre_distance_mm: FloatOrArray,
+               pressure_angle_rad: FloatOrArray) -> tuple[FloatOrArray, FloatOrArray]:
     """(min, max) circumferential mm from the AGMA table; NaN where it has no entry.
 
     The table gives normal backlash in inches: times 25.4, divided by cos a.
@@ -82,8 +82,8 @@ TABLE_NAMES = {NO_TABLE: "", BY_MODULE_TABLE: "by-module table (Radzevich 2012)"
                AGMA_TABLE: "AGMA coarse-pitch table"}
 
 
-def recommended_range(module_mm: ArrayLike, centre_distance_mm: ArrayLike,
-                      pressure_angle_rad: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def recommended_range(module_mm: FloatOrArray, centre_distance_mm: FloatOrArray,
+                      pressure_angle_rad: FloatOrArray) -> tuple[FloatOrArray, FloatOrArray, FloatOrArray]:
     """(min, max, table code): the by-module table where it has the module, else
     AGMA by centre distance and diametral pitch; NaN and NO_TABLE where neither
     has a row (no extrapolation)."""

@@ -8,9 +8,9 @@ import FreeCAD as App
 import Part
 import Sketcher
 
-from .curves import Arc, Segment
-from .design import PairDesign, WheelDesign
-from .profile import ToothProfile, wheel_profile
+from ..core.curves import Arc, Segment
+from ..core.model import PairDesign, WheelDesign
+from ..core.profile import ToothProfile, wheel_profile
 
 _Z = App.Vector(0, 0, 1)
 

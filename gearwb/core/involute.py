@@ -2,18 +2,18 @@
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike
+from .numeric import FloatOrArray
 
 ATOL_RAD = 1e-15
 
 
-def inv(angle_rad: ArrayLike) -> np.ndarray:
+def inv(angle_rad: FloatOrArray) -> FloatOrArray:
     """inv(a) = tan(a) - a."""
     a = np.asarray(angle_rad, dtype=float)
     return np.tan(a) - a
 
 
-def arc_inv(value: ArrayLike) -> np.ndarray:
+def arc_inv(value: FloatOrArray) -> FloatOrArray:
     """The angle whose involute is ``value`` (value >= 0), by Newton's method.
 
     Starts from the series inverse a ~ (3y)^(1/3) - 2y/5, which converges in a few
@@ -33,7 +33,7 @@ def arc_inv(value: ArrayLike) -> np.ndarray:
     return np.where(y > 0, a, 0.0)
 
 
-def pressure_angle_at(radius: ArrayLike, base_radius: ArrayLike) -> np.ndarray:
+def pressure_angle_at(radius: FloatOrArray, base_radius: FloatOrArray) -> FloatOrArray:
     """Profile angle of an involute at ``radius`` (>= base radius)."""
     ratio = np.asarray(base_radius, dtype=float) / np.asarray(radius, dtype=float)
     return np.arccos(np.minimum(ratio, 1.0))

@@ -8,9 +8,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import ArrayLike
+from .numeric import FloatOrArray
 
 from . import sizes
+from . import verdicts as v
 from .backlash import model_backlash, recommended_range
 from .cutters import cutter_number
 from .interference import min_pinion_teeth, tip_limit_radius, undercut_limit_teeth
@@ -44,8 +45,8 @@ class SweepResult:
         return int(self.module_mm.size)
 
 
-def sweep(module_mm: ArrayLike, pressure_angle_deg: ArrayLike, pinion_teeth: ArrayLike,
-          gear_teeth: ArrayLike, addendum_factor: float = 1.0) -> SweepResult:
+def sweep(module_mm: FloatOrArray, pressure_angle_deg: FloatOrArray, pinion_teeth: FloatOrArray,
+          gear_teeth: FloatOrArray, addendum_factor: float = 1.0) -> SweepResult:
     m, adeg, z1, z2 = np.broadcast_arrays(
         np.asarray(module_mm, dtype=float), np.asarray(pressure_angle_deg, dtype=float),
         np.asarray(pinion_teeth), np.asarray(gear_teeth))
@@ -59,14 +60,15 @@ def sweep(module_mm: ArrayLike, pressure_angle_deg: ArrayLike, pinion_teeth: Arr
     low, high, _ = recommended_range(m, a, alpha)
     small, large = np.minimum(z1, z2), np.maximum(z1, z2)
     undercut_z = undercut_limit_teeth(alpha, k, 0.0)
-    return SweepResult(
+    # the formulas return arrays for array inputs; np.asarray says so to the type checker
+    return SweepResult(**{name: np.asarray(value) for name, value in dict(
         module_mm=m, pressure_angle_deg=adeg, pinion_teeth=z1, gear_teeth=z2,
         min_pinion_teeth=min_pinion_teeth(large / small, alpha, k),
         pinion_tip_radius=ra1, gear_tip_radius=ra2, pinion_tip_limit=lim1, gear_tip_limit=lim2,
-        interferes=(ra1 > lim1 + 1e-12) | (ra2 > lim2 + 1e-12),
+        interferes=v.interferes(ra1, lim1) | v.interferes(ra2, lim2),
         model_backlash=j, recommended_min=low, recommended_max=high,
-        backlash_in_range=(j >= low - 1e-12) & (j <= high + 1e-12),
+        backlash_in_range=v.backlash_in_range(j, low, high),
         pinion_cutter=cutter_number(z1), gear_cutter=cutter_number(z2),
         contact_ratio=sizes.contact_ratio(ra1, rb1, ra2, rb2, a, alpha, m, alpha),
-        pinion_undercut=z1 < undercut_z - 1e-9, gear_undercut=z2 < undercut_z - 1e-9,
-    )
+        pinion_undercut=v.undercut(z1, undercut_z), gear_undercut=v.undercut(z2, undercut_z),
+    ).items()})

@@ -12,80 +12,20 @@ error. Distances come from OCC's exact distance queries on the sketch curves.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 from typing import Any
 
 import FreeCAD as App
 import Part
 
+from ..core.design import design_pair
+from ..core.mesh_result import MeshCheck, MeshStep
+from ..core.placement import pinion_direction_in_gear_rad
+from .feature import mesh_check_key, read_inputs
+
 
 CONTACT_TOL_MM = 1e-4      # a tooth pair this close counts as touching
 TOUCH_MM = 1e-7            # flanks this close touch: the turn that closes a gap stops here
 OVERLAP_AREA_MM2 = 1e-6    # common area of the wheels above this is an overlap
-
-
-@dataclass(frozen=True)
-class MeshStep:
-    pinion_angle_deg: float
-    clearance_mm: float              # closest approach, gear centred in its play
-    play_mm: float                   # circumferential, on the gear's working pitch circle
-    drive_angle_rad: float           # gear turned from centred to touch the driving flank
-    pairs_in_contact: int            # at the drive-side touch
-
-
-@dataclass(frozen=True)
-class MeshCheck:
-    steps: tuple[MeshStep, ...]
-    applied_backlash_mm: float
-    working_pitch_radius_mm: float   # of the gear
-    overlap_steps: tuple[int, ...] = field(default=())
-    max_overlap_area_mm2: float = 0.0
-
-    @property
-    def backlash_min_mm(self) -> float:
-        return min(s.play_mm for s in self.steps)
-
-    @property
-    def backlash_max_mm(self) -> float:
-        return max(s.play_mm for s in self.steps)
-
-    @property
-    def backlash_mean_mm(self) -> float:
-        return sum(s.play_mm for s in self.steps) / len(self.steps)
-
-    @property
-    def min_clearance_mm(self) -> float:
-        return min(s.clearance_mm for s in self.steps)
-
-    @property
-    def transmission_error_rad(self) -> tuple[float, ...]:
-        """The drive-side angle of the gear about its mean: the variation of the
-        gear's position from the ideal ratio."""
-        mean = sum(s.drive_angle_rad for s in self.steps) / len(self.steps)
-        return tuple(s.drive_angle_rad - mean for s in self.steps)
-
-    @property
-    def transmission_error_pp_um(self) -> float:
-        """Peak to peak, as an arc on the gear's working pitch circle, um."""
-        te = self.transmission_error_rad
-        return (max(te) - min(te)) * self.working_pitch_radius_mm * 1e3
-
-    @property
-    def contact_ratio_seen(self) -> float:
-        return sum(s.pairs_in_contact for s in self.steps) / len(self.steps)
-
-    def summary(self) -> list[str]:
-        lines = [
-            f"backlash over the cycle {self.backlash_min_mm:.6f}-{self.backlash_max_mm:.6f} mm "
-            f"(mean {self.backlash_mean_mm:.6f}) against {self.applied_backlash_mm:.6f} mm applied",
-            f"smallest clearance {self.min_clearance_mm:.6f} mm; transmission error "
-            f"{self.transmission_error_pp_um:.4f} um peak to peak; contact ratio seen "
-            f"{self.contact_ratio_seen:.3f}",
-        ]
-        if self.overlap_steps:
-            lines.append(f"overlap at {len(self.overlap_steps)} of {len(self.steps)} steps, "
-                         f"up to {self.max_overlap_area_mm2:.6f} mm^2")
-        return lines
 
 
 class _Wheel:
@@ -169,18 +109,18 @@ def check_mesh(pair: Any, steps: int = 60, cycle_pitches: float = 1.0) -> MeshCh
     (one base pitch along the line of action) in ``steps`` steps and measure."""
     if steps < 2:
         raise ValueError(f"steps = {steps} is invalid; valid: at least 2")
+    d = design_pair(read_inputs(pair))
     pl = pair.Placement
     axis = pl.Rotation.multVec(App.Vector(0, 0, 1))
-    z1, z2 = pair.PinionTeeth, pair.GearTeeth
-    a_w = pair.CentreDistance.Value
-    pinion = _Wheel(pair.PinionSketch, z1, pl.Base, axis, pair.PinionPitchDiameter.Value / 2)
-    gear = _Wheel(pair.GearSketch, z2, pl.multVec(App.Vector(a_w, 0, 0)), axis,
-                  pair.GearPitchDiameter.Value / 2)
-    r_w2 = pair.GearPitchDiameter.Value / 2 * a_w / pair.StandardCentreDistance.Value
-    r_a2 = pair.GearTipDiameter.Value / 2
-    reach = math.pi * pair.Module.Value      # teeth farther apart than a pitch cannot touch
-    half_path = pair.ContactRatio / 2 + 1.0  # pitches each side of the pitch point
-    towards_pinion = math.pi / z2  # the gear sketch is turned by 180 - 180/z2 deg
+    z1, z2 = d.pinion.teeth, d.gear.teeth
+    pinion = _Wheel(pair.PinionSketch, z1, pl.Base, axis, d.pinion.pitch_radius)
+    gear = _Wheel(pair.GearSketch, z2, pl.multVec(App.Vector(d.centre_distance, 0, 0)), axis,
+                  d.gear.pitch_radius)
+    r_w2 = d.gear.working_pitch_radius
+    r_a2 = d.gear.tip_radius
+    reach = math.pi * d.inputs.module_mm     # teeth farther apart than a pitch cannot touch
+    half_path = d.contact_ratio / 2 + 1.0    # pitches each side of the pitch point
+    towards_pinion = pinion_direction_in_gear_rad(z2)
 
     result, overlaps, worst = [], [], 0.0
     for n in range(steps):
@@ -207,7 +147,7 @@ def check_mesh(pair: Any, steps: int = 60, cycle_pitches: float = 1.0) -> MeshCh
         minus, touching = _turn_until_touch(mesh, centred, -1, r_a2)
         # the pinion turns counter-clockwise: the gear's flank it drives is met turning -
         result.append(MeshStep(math.degrees(phi), clearance, (plus - minus) * r_w2, minus, touching))
-    return MeshCheck(tuple(result), pair.Backlash.Value, r_w2, tuple(overlaps), worst)
+    return MeshCheck(tuple(result), d.backlash, r_w2, tuple(overlaps), worst)
 
 
 def _turn_until_touch(mesh: _Mesh, centred, sense: int, tip_radius: float) -> tuple[float, int]:
@@ -242,15 +182,12 @@ def _turn_until_touch(mesh: _Mesh, centred, sense: int, tip_radius: float) -> tu
 
 
 def record_on_pair(pair: Any, check: MeshCheck) -> None:
-    """Keep the check's summary on the pair (group Mesh check) and recompute it, so
-    an overlap shows as an error finding until the inputs change."""
-    from .feature import mesh_check_key, read_inputs
-
-    if "MeshCheck" not in pair.PropertiesList:
-        pair.addProperty("App::PropertyStringList", "MeshCheck", "Mesh check",
-                         "The last kinematic mesh check, for the inputs it names")
-        pair.setEditorMode("MeshCheck", 1)
-    overlap = "overlap: yes" if check.overlap_steps else "overlap: no"
-    pair.MeshCheck = [f"inputs: {mesh_check_key(read_inputs(pair))}", overlap] + check.summary()
+    """Keep what the check found on the pair (group Mesh check), for the inputs it
+    was run for, and recompute it: an overlap shows as an error finding until the
+    inputs change."""
+    pair.MeshCheckFor = mesh_check_key(read_inputs(pair))
+    pair.MeshCheckOverlap = bool(check.overlap_steps)
+    pair.MeshCheckOverlapArea = check.max_overlap_area_mm2
+    pair.MeshCheckSummary = check.summary()
     pair.touch()
     pair.Document.recompute()

@@ -1,0 +1,58 @@
+"""The pair's children: a sketch per wheel, and with MakeSolids a solid per
+wheel extruded from it. Each child links back to the pair (so it recomputes
+after the pair); the pair links down through hidden links."""
+from __future__ import annotations
+
+from typing import Any
+
+from ..core.result_schema import WHEELS
+
+CHILDREN = {f"{w}{kind}": f"The {w.lower()}'s {kind.lower()}"
+            for w in WHEELS for kind in ("Sketch", "Solid")}
+
+
+def is_child(child: Any, pair: Any) -> bool:
+    """The child (sketch, or solid made from one) belongs to this pair."""
+    if child is None:
+        return False
+    if child.TypeId == "Part::Extrusion":
+        return is_child(child.Base, pair)
+    return getattr(child, "GearPair", None) == pair
+
+
+def attach_children(obj: Any) -> None:
+    """Give the pair its sketches (and solids, with MakeSolids). Outside a
+    recompute: objects made during one stay touched."""
+    doc = obj.Document
+    for w in WHEELS:
+        if is_child(getattr(obj, f"{w}Sketch"), obj):
+            continue
+        sk = doc.addObject("Sketcher::SketchObject", f"{w}Sketch")
+        sk.addProperty("App::PropertyLink", "GearPair", "Gear pair",
+                       "The gear pair that writes this sketch")
+        sk.GearPair = obj
+        sk.setEditorMode("GearPair", 1)
+        sk.Label = f"{obj.Label}_{w}Sketch"
+        setattr(obj, f"{w}Sketch", sk)
+    sync_solids(obj)
+
+
+def sync_solids(obj: Any) -> None:
+    """Make or remove the solids so that they follow MakeSolids."""
+    doc = obj.Document
+    for w in WHEELS:
+        solid = getattr(obj, f"{w}Solid")
+        ours = is_child(solid, obj)
+        if obj.MakeSolids and not ours:
+            solid = doc.addObject("Part::Extrusion", f"{w}Solid")
+            solid.Base = getattr(obj, f"{w}Sketch")
+            solid.DirMode = "Normal"
+            solid.Solid = True
+            solid.setExpression("LengthFwd", f"{obj.Name}.FaceWidth")
+            solid.Label = f"{obj.Label}_{w}"
+            setattr(obj, f"{w}Solid", solid)
+        elif not obj.MakeSolids and ours:
+            setattr(obj, f"{w}Solid", None)
+            doc.removeObject(solid.Name)
+        elif not ours:
+            setattr(obj, f"{w}Solid", None)

@@ -1,0 +1,218 @@
+"""The Spur Gear Pair: a FeaturePython object over the design core.
+
+Its execute reads the inputs, designs the pair, writes the results and the
+findings, and writes the two sketches; the sketches and solids are children
+that link back to the pair (so they recompute after it, in the same
+``doc.recompute()``), and the pair links down to them through hidden links,
+which stay out of the dependency graph (``children``).
+"""
+from __future__ import annotations
+
+import math
+from typing import Any, Callable, Optional
+
+import FreeCAD as App
+
+from ..core.design import design_pair
+from ..core.errors import GearError, GearInputError
+from ..core.findings import Finding, Level, status_of, summary_of
+from ..core.input_schema import INPUTS, MAKE_SOLIDS, MAX_TEETH, tooltip
+from ..core.inputs import GearPairInputs
+from ..core.model import PairDesign
+from ..core.placement import gear_turn_rad
+from ..core.profile import ToothProfile, wheel_profile
+from ..core.result_schema import RESULTS, WHEELS, result_values
+from .children import CHILDREN, attach_children, is_child, sync_solids
+from .quantities import plain
+from .sketch import write_wheel_sketch
+
+TYPE_ID = "SpurGearPair"
+
+# Integer constraints wider than the valid range: a value FreeCAD would clamp
+# silently reaches the validation instead, and is reported there.
+_TEETH_CONSTRAINT = (0, 100 * MAX_TEETH, 1)
+
+# What the last kinematic mesh check found, and for which inputs (mesh_check).
+MESH_CHECK_RECORD: dict[str, tuple[str, str]] = {
+    "MeshCheckFor": ("App::PropertyString", "The inputs the last mesh check was run for"),
+    "MeshCheckOverlap": ("App::PropertyBool", "The last mesh check found the wheels overlapping"),
+    "MeshCheckOverlapArea": ("App::PropertyFloat", "Largest common area of the wheels seen, mm^2"),
+    "MeshCheckSummary": ("App::PropertyStringList", "What the last mesh check measured"),
+}
+
+
+def add_properties(obj: Any) -> None:
+    """Add every property the object lacks, with its default: new objects get them
+    all, files saved by an older layout get the newer ones."""
+    for spec in (*INPUTS, MAKE_SOLIDS):
+        if spec.name in obj.PropertiesList:
+            continue
+        obj.addProperty(spec.freecad_type, spec.name, spec.group, tooltip(spec))
+        if spec.choices:
+            setattr(obj, spec.name, list(spec.choices))
+        if spec.freecad_type == "App::PropertyIntegerConstraint":
+            setattr(obj, spec.name, (spec.default, *_TEETH_CONSTRAINT))
+        else:
+            setattr(obj, spec.name, spec.default)
+    for group, properties in (("Results", RESULTS), ("Mesh check", MESH_CHECK_RECORD)):
+        for name, (kind, tip) in properties.items():
+            if name not in obj.PropertiesList:
+                obj.addProperty(kind, name, group, tip)
+                obj.setEditorMode(name, 1)  # read-only in the property view
+    for name, tip in CHILDREN.items():
+        if name not in obj.PropertiesList:
+            # hidden links: the children depend on the pair, not the other way
+            obj.addProperty("App::PropertyLinkHidden", name, "Children", tip)
+            obj.setEditorMode(name, 1)
+
+
+def read_inputs(obj: Any) -> GearPairInputs:
+    """The inputs as the property view holds them (Quantities as mm and degrees)."""
+    return GearPairInputs.from_properties(**{s.name: plain(getattr(obj, s.name)) for s in INPUTS})
+
+
+class SpurGearPair:
+    """The proxy of a Spur Gear Pair (``Part::FeaturePython``)."""
+
+    def __init__(self, obj: Any) -> None:
+        obj.Proxy = self
+        obj.addProperty("App::PropertyString", "GearWbType", "Base", "gearwb object type")
+        obj.GearWbType = TYPE_ID
+        obj.setEditorMode("GearWbType", 2)
+        add_properties(obj)
+
+    def execute(self, obj: Any) -> None:
+        try:
+            d = design_pair(read_inputs(obj))
+        except GearInputError as e:
+            self._flag(obj, (Finding(Level.ERROR, "input", str(e)),))
+            raise  # FreeCAD marks the pair invalid and keeps the last geometry
+        for name, value in result_values(d).items():
+            setattr(obj, name, value)
+        placements = wheel_placements(obj.Placement, d)
+        # FaceWidth alone changes only the solids: the outlines stay as they are
+        key = (d.inputs.with_properties(FaceWidth=1.0), tuple(str(p) for p in placements))
+        if key != getattr(self, "_built", None):
+            try:
+                profiles = [wheel_profile(d, w) for w in d.wheels]
+            except GearError as e:
+                self._flag(obj, d.findings + (Finding(Level.ERROR, "geometry", str(e)),))
+                raise
+            self._write_sketches(obj, d, profiles, placements)
+            self._built = key
+        self._flag(obj, d.findings + mesh_check_findings(obj, d.inputs))
+        keep = obj.Placement
+        obj.Shape = _working_pitch_circles(d)
+        obj.Placement = keep
+
+    def _write_sketches(self, obj: Any, d: PairDesign, profiles: list[ToothProfile],
+                        placements: tuple[Any, Any]) -> None:
+        for w, wheel, profile, place in zip(WHEELS, d.wheels, profiles, placements):
+            sketch = getattr(obj, f"{w}Sketch")
+            if sketch is not None:  # children are made outside a recompute (attach_children)
+                write_wheel_sketch(sketch, d, wheel, profile)
+                sketch.Placement = place
+
+    def _flag(self, obj: Any, findings: tuple[Finding, ...]) -> None:
+        lines = [str(f) for f in findings]
+        obj.Status = status_of(findings)
+        obj.Findings = lines
+        obj.Label2 = summary_of(findings)
+        if lines != getattr(self, "_reported", None):
+            _report(obj.Label, findings)
+            self._reported = lines
+
+    def onChanged(self, obj: Any, prop: str) -> None:
+        if prop == "MakeSolids" and is_child(getattr(obj, "PinionSketch", None), obj) \
+                and not obj.Document.Restoring:
+            sync_solids(obj)
+
+    def onDocumentRestored(self, obj: Any) -> None:
+        if "MeshCheck" in obj.PropertiesList:  # gearwb 0.1 kept the record as text lines
+            obj.removeProperty("MeshCheck")
+        add_properties(obj)
+        if not all(is_child(getattr(obj, f"{w}Sketch"), obj) for w in WHEELS):
+            # a pasted copy still points at the original's children
+            for name in CHILDREN:
+                setattr(obj, name, None)
+            attach_children(obj)
+            obj.touch()
+
+    # The proxy keeps nothing between sessions but its type; both pairs of
+    # methods, since 0.20 on Python 3.11 uses one and 1.0 the other.
+    def dumps(self) -> dict:
+        return {"type": TYPE_ID}
+
+    def loads(self, state: Any) -> None:
+        return None
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+
+def mesh_check_key(inputs: GearPairInputs) -> str:
+    """What a mesh check was run for: the inputs, as text."""
+    return repr(sorted(inputs.as_properties().items()))
+
+
+def mesh_check_findings(obj: Any, inputs: GearPairInputs) -> tuple[Finding, ...]:
+    """An error finding while the last mesh check, run for these very inputs,
+    found the wheels overlapping; nothing once the inputs have changed."""
+    if obj.MeshCheckFor != mesh_check_key(inputs) or not obj.MeshCheckOverlap:
+        return ()
+    return (Finding(Level.ERROR, "overlap", "the kinematic mesh check found the wheels "
+                    "overlapping: " + "; ".join(obj.MeshCheckSummary)),)
+
+
+def wheel_placements(pair: Any, d: PairDesign) -> tuple[Any, Any]:
+    """The wheels' sketch placements inside the pair's placement (``placement``)."""
+    z = App.Vector(0, 0, 1)
+    gear = App.Placement(App.Vector(d.centre_distance, 0, 0),
+                         App.Rotation(z, math.degrees(gear_turn_rad(d.gear.teeth))))
+    return pair.multiply(App.Placement()), pair.multiply(gear)
+
+
+def _working_pitch_circles(d: PairDesign) -> Any:
+    import Part
+
+    z = App.Vector(0, 0, 1)
+    return Part.Compound([
+        Part.Circle(App.Vector(), z, d.pinion.working_pitch_radius).toShape(),
+        Part.Circle(App.Vector(d.centre_distance, 0, 0), z, d.gear.working_pitch_radius).toShape(),
+    ])
+
+
+def _report(label: str, findings: tuple[Finding, ...]) -> None:
+    for f in findings:
+        if f.level is Level.ERROR:
+            App.Console.PrintError(f"{label}: {f}\n")
+        elif f.level is Level.WARNING:
+            App.Console.PrintWarning(f"{label}: {f}\n")
+
+
+ViewProviderFactory = Callable[[Any], Any]
+
+
+def make_spur_gear_pair(doc: Any = None, view_provider: Optional[ViewProviderFactory] = None,
+                        **inputs: Any) -> Any:
+    """Add a Spur Gear Pair to ``doc`` (the active document, or a new one), with
+    inputs by property name (plain numbers are mm and degrees), recompute it and
+    return it. ``view_provider`` is called with the new object's ViewObject where
+    there is a GUI. Invalid inputs raise GearInputError before anything is added."""
+    make_solids = bool(inputs.pop(MAKE_SOLIDS.name, MAKE_SOLIDS.default))
+    GearPairInputs.from_properties(**inputs)  # refuse bad input before touching the document
+    doc = doc or App.ActiveDocument or App.newDocument()
+    obj = doc.addObject("Part::FeaturePython", "SpurGearPair")
+    SpurGearPair(obj)
+    if view_provider is not None and App.GuiUp:
+        view_provider(obj.ViewObject)
+    for name, value in inputs.items():
+        setattr(obj, name, value)
+    obj.MakeSolids = make_solids
+    attach_children(obj)
+    doc.recompute()
+    return obj
+
+
+def is_gear_pair(obj: Any) -> bool:
+    return getattr(obj, "GearWbType", None) == TYPE_ID

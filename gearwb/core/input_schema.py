@@ -1,0 +1,159 @@
+"""Every input of a spur gear pair, stated once: property name (the design
+note's contract), dataclass field, FreeCAD property type, group, unit, default,
+valid range and tooltip. Validation, the feature's properties, the task panel
+and the preferences page all read this table.
+"""
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+from typing import Callable, Mapping, Union
+
+
+class BacklashSource(str, enum.Enum):
+    MODEL = "Model"              # the paper's eq. 9: j = m / (2 alpha[deg])
+    RECOMMENDED = "Recommended"  # middle of the handbook range
+    CUSTOM = "Custom"
+    NONE = "None"
+
+
+class BacklashBy(str, enum.Enum):
+    TOOTH_THINNING = "ToothThinning"
+    CENTRE_DISTANCE = "CentreDistance"
+
+
+class Kind(enum.Enum):
+    REAL = "real"
+    TEETH = "teeth"
+    CHOICE = "choice"
+    FLAG = "flag"
+
+
+# Upper bounds that keep the numbers physical; beyond them a "gear" is a typo.
+MAX_MODULE_MM = 100.0
+MAX_TEETH = 2000
+MAX_FACTOR = 5.0
+MAX_SHIFT = 5.0
+MAX_FACE_WIDTH_MM = 10000.0
+
+InputValue = Union[float, int, str, bool]
+# A bound that depends on other inputs (already validated), by field name.
+Bound = Union[float, Callable[[Mapping[str, float]], float]]
+
+
+@dataclass(frozen=True)
+class InputSpec:
+    name: str                   # property name
+    field: str                  # GearPairInputs field ("" for a FreeCAD-only input)
+    kind: Kind
+    freecad_type: str
+    group: str
+    default: InputValue
+    tooltip: str
+    unit: str = ""              # "mm", "deg" or "" (a plain number)
+    low: Bound = -math.inf
+    high: Bound = math.inf
+    low_open: bool = False
+    high_open: bool = False
+    bound_note: str = ""        # what a bound that depends on other inputs is
+    decimals: int = 4           # shown in editors
+    choices: tuple[str, ...] = ()
+
+    def bounds(self, clean: Mapping[str, float]) -> tuple[float, float]:
+        """(low, high) for the other inputs' validated values."""
+        low = self.low(clean) if callable(self.low) else self.low
+        high = self.high(clean) if callable(self.high) else self.high
+        return low, high
+
+    def valid_text(self, clean: Mapping[str, float] | None = None) -> str:
+        """The valid range in words, as error messages and tooltips give it."""
+        if self.kind is Kind.TEETH:
+            return f"a whole number from {self.low:g} to {self.high:g}"
+        if self.kind is Kind.CHOICE:
+            return "one of " + ", ".join(self.choices)
+        if self.kind is Kind.FLAG:
+            return "true or false"
+        if clean is None:
+            low_text = "" if callable(self.low) else f"{self.low:g}"
+            high_text = "" if callable(self.high) else f"{self.high:g}"
+        else:
+            low, high = self.bounds(clean)
+            low_text, high_text = f"{low:.4g}", f"{high:.4g}"
+        text = (f"{'(' if self.low_open else '['}{low_text or '...'}, "
+                f"{high_text or '...'}{')' if self.high_open else ']'}")
+        return " ".join(part for part in (text, self.unit, self.bound_note) if part)
+
+    @property
+    def editor_range(self) -> tuple[float, float]:
+        """A range a little wider than the valid one, for spin boxes: the panel says
+        what is wrong instead of silently stopping at the limit."""
+        low = self.low if isinstance(self.low, float) else 0.0
+        high = self.high if isinstance(self.high, float) and math.isfinite(self.high) else 50.0
+        if self.kind is Kind.TEETH:
+            return 1.0, 10 * high
+        return (0.0 if low >= 0 else 2 * low), 2 * high
+
+
+def _above_addendum(clean: Mapping[str, float]) -> float:
+    return clean["addendum_factor"]
+
+
+def _half_pitch(clean: Mapping[str, float]) -> float:
+    return math.pi * clean["module_mm"] / 2
+
+
+_REAL, _TEETH, _CHOICE = Kind.REAL, Kind.TEETH, Kind.CHOICE
+
+INPUTS: tuple[InputSpec, ...] = (
+    InputSpec("Module", "module_mm", _REAL, "App::PropertyDistance", "Gear pair", 2.0,
+              "Module m: pitch diameter over the number of teeth", unit="mm",
+              low=0.0, high=MAX_MODULE_MM, low_open=True),
+    InputSpec("PressureAngle", "pressure_angle_deg", _REAL, "App::PropertyAngle", "Gear pair", 20.0,
+              "Pressure angle of the basic rack (usual 14.5-30 deg)", unit="deg",
+              low=0.0, high=45.0, low_open=True, high_open=True, decimals=3),
+    InputSpec("PinionTeeth", "pinion_teeth", _TEETH, "App::PropertyIntegerConstraint", "Gear pair",
+              20, "Teeth of the pinion (the driving wheel, at the origin)",
+              low=3.0, high=float(MAX_TEETH), decimals=0),
+    InputSpec("GearTeeth", "gear_teeth", _TEETH, "App::PropertyIntegerConstraint", "Gear pair",
+              40, "Teeth of the gear (at the centre distance on +X)",
+              low=3.0, high=float(MAX_TEETH), decimals=0),
+    InputSpec("AddendumFactor", "addendum_factor", _REAL, "App::PropertyFloat", "Basic rack", 1.0,
+              "Addendum in modules (tip height above the pitch circle)",
+              low=0.0, high=MAX_FACTOR, low_open=True),
+    InputSpec("DedendumFactor", "dedendum_factor", _REAL, "App::PropertyFloat", "Basic rack", 1.25,
+              "Dedendum in modules (root depth below the pitch circle)",
+              low=_above_addendum, high=MAX_FACTOR, low_open=True, bound_note="(above the addendum)"),
+    InputSpec("RootFilletFactor", "root_fillet_factor", _REAL, "App::PropertyFloat", "Basic rack",
+              0.38, "Tip radius of the generating rack in modules; it cuts the root fillet. "
+              "Larger than full round is built as full round", low=0.0, high=MAX_FACTOR),
+    InputSpec("PinionProfileShift", "pinion_shift", _REAL, "App::PropertyFloat", "Profile shift",
+              0.0, "Profile shift coefficient x1 of the pinion", low=-MAX_SHIFT, high=MAX_SHIFT),
+    InputSpec("GearProfileShift", "gear_shift", _REAL, "App::PropertyFloat", "Profile shift",
+              0.0, "Profile shift coefficient x2 of the gear", low=-MAX_SHIFT, high=MAX_SHIFT),
+    InputSpec("FaceWidth", "face_width_mm", _REAL, "App::PropertyDistance", "Solids", 10.0,
+              "Face width of the solids", unit="mm", low=0.0, high=MAX_FACE_WIDTH_MM,
+              low_open=True),
+    InputSpec("BacklashSource", "backlash_source", _CHOICE, "App::PropertyEnumeration", "Backlash",
+              BacklashSource.MODEL.value, "Model: the paper's eq. 9, m / (2 alpha[deg]); "
+              "Recommended: middle of the handbook range; Custom: CustomBacklash; None: no play",
+              choices=tuple(e.value for e in BacklashSource)),
+    InputSpec("CustomBacklash", "custom_backlash_mm", _REAL, "App::PropertyDistance", "Backlash",
+              0.1, "Circumferential backlash on the working pitch circle when the source is Custom",
+              unit="mm", low=0.0, high=_half_pitch, high_open=True, bound_note="(half the pitch)"),
+    InputSpec("BacklashBy", "backlash_by", _CHOICE, "App::PropertyEnumeration", "Backlash",
+              BacklashBy.TOOTH_THINNING.value, "ToothThinning: standard centre distance, each "
+              "tooth thinned by half the backlash; CentreDistance: full teeth, centres moved apart",
+              choices=tuple(e.value for e in BacklashBy)),
+)
+# Not a design input: whether the document also gets a solid per wheel.
+MAKE_SOLIDS = InputSpec("MakeSolids", "", Kind.FLAG, "App::PropertyBool", "Solids", True,
+                        "Also build a solid per wheel, FaceWidth thick")
+
+BY_NAME: dict[str, InputSpec] = {s.name: s for s in INPUTS}
+BY_FIELD: dict[str, InputSpec] = {s.field: s for s in INPUTS}
+
+
+def tooltip(spec: InputSpec) -> str:
+    """The property's tooltip: what it is and its valid range."""
+    return f"{spec.tooltip}. Valid: {spec.valid_text()}"

@@ -1,0 +1,156 @@
+"""The designer's inputs of a spur gear pair, validated against the schema
+(``input_schema``): the dataclass fields carry their units in their names, the
+property names (``Module``, ``PinionTeeth``...) are the design note's contract.
+"""
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass, fields, replace
+from typing import Any, Mapping
+
+from .errors import GearInputError
+from .input_schema import (BY_FIELD, BY_NAME, INPUTS, BacklashBy, BacklashSource, InputSpec,
+                           InputValue, Kind)
+
+
+def _number(name: str) -> float:
+    return float(BY_FIELD[name].default)
+
+
+def _whole(name: str) -> int:
+    return int(BY_FIELD[name].default)
+
+
+@dataclass(frozen=True)
+class GearPairInputs:
+    """The inputs of one pair; defaults and ranges from ``input_schema``."""
+    module_mm: float = _number("module_mm")
+    pressure_angle_deg: float = _number("pressure_angle_deg")
+    pinion_teeth: int = _whole("pinion_teeth")
+    gear_teeth: int = _whole("gear_teeth")
+    addendum_factor: float = _number("addendum_factor")
+    dedendum_factor: float = _number("dedendum_factor")
+    root_fillet_factor: float = _number("root_fillet_factor")
+    pinion_shift: float = _number("pinion_shift")
+    gear_shift: float = _number("gear_shift")
+    face_width_mm: float = _number("face_width_mm")
+    backlash_source: BacklashSource = BacklashSource(BY_FIELD["backlash_source"].default)
+    custom_backlash_mm: float = _number("custom_backlash_mm")
+    backlash_by: BacklashBy = BacklashBy(BY_FIELD["backlash_by"].default)
+
+    def __post_init__(self) -> None:
+        validate(self)
+
+    @property
+    def pressure_angle_rad(self) -> float:
+        return math.radians(self.pressure_angle_deg)
+
+    def with_properties(self, **properties: Any) -> GearPairInputs:
+        """A copy with some inputs changed, given by their property names."""
+        return replace(self, **_fields_from_properties(properties))
+
+    @classmethod
+    def from_properties(cls, **properties: Any) -> GearPairInputs:
+        """Inputs from property names (``Module=3, PinionTeeth=17``); the rest default."""
+        return cls(**_fields_from_properties(properties))
+
+    def as_properties(self) -> dict[str, InputValue]:
+        """Property name -> plain value (enums as their strings)."""
+        out: dict[str, InputValue] = {}
+        for spec in INPUTS:
+            value = getattr(self, spec.field)
+            out[spec.name] = value.value if isinstance(value, enum.Enum) else value
+        return out
+
+
+def _fields_from_properties(properties: Mapping[str, Any]) -> dict[str, Any]:
+    unknown = sorted(set(properties) - set(BY_NAME))
+    if unknown:
+        raise GearInputError(unknown[0], properties[unknown[0]],
+                             "one of " + ", ".join(BY_NAME), "unknown input")
+    return {BY_NAME[k].field: v for k, v in properties.items()}
+
+
+def _real(spec: InputSpec, value: Any, valid: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        try:
+            value = float(value)  # numpy scalars, FreeCAD quantities' values
+        except (TypeError, ValueError):
+            raise GearInputError(spec.name, value, valid, "not a number") from None
+    number = float(value)
+    if not math.isfinite(number):
+        raise GearInputError(spec.name, value, valid, "not a finite number")
+    return number
+
+
+def _in_range(spec: InputSpec, value: Any, clean: Mapping[str, float]) -> float:
+    valid = spec.valid_text(clean)
+    v = _real(spec, value, valid)
+    low, high = spec.bounds(clean)
+    too_low = v <= low if spec.low_open else v < low
+    too_high = v >= high if spec.high_open else v > high
+    if too_low or too_high:
+        raise GearInputError(spec.name, value, valid)
+    return v
+
+
+def _teeth(spec: InputSpec, value: Any) -> int:
+    valid = spec.valid_text()
+    v = _real(spec, value, valid)
+    if v != int(v):
+        raise GearInputError(spec.name, value, valid, "teeth must be a whole number")
+    low, high = spec.bounds({})
+    if not low <= v <= high:
+        raise GearInputError(spec.name, value, valid)
+    return int(v)
+
+
+_ENUMS: dict[str, type[enum.Enum]] = {"backlash_source": BacklashSource,
+                                      "backlash_by": BacklashBy}
+
+
+def _choice(spec: InputSpec, value: Any) -> enum.Enum:
+    try:
+        return _ENUMS[spec.field](value)
+    except ValueError:
+        raise GearInputError(spec.name, value, spec.valid_text()) from None
+
+
+def validate(inputs: GearPairInputs) -> None:
+    """Raise GearInputError for the first input outside its valid range.
+
+    Values are normalised in place (teeth to int, enums from their strings),
+    so a validated object always holds clean types. Bounds that depend on other
+    inputs read them validated (the schema lists those inputs first).
+    """
+    clean: dict[str, Any] = {}
+    for spec in INPUTS:
+        value = getattr(inputs, spec.field)
+        if spec.kind is Kind.TEETH:
+            clean[spec.field] = _teeth(spec, value)
+        elif spec.kind is Kind.CHOICE:
+            clean[spec.field] = _choice(spec, value)
+        else:
+            clean[spec.field] = _in_range(spec, value, clean)
+    _check_rack_tooth_fits(clean)
+    for f in fields(inputs):
+        object.__setattr__(inputs, f.name, clean[f.name])
+
+
+def max_root_fillet_factor(pressure_angle_rad: float, dedendum_factor: float) -> float:
+    """Largest rack tip radius (in modules) whose two fillets still fit on the
+    rack tooth tip: the full-round rack. A larger RootFilletFactor is built as
+    this one (and reported)."""
+    t, c = math.tan(pressure_angle_rad), math.cos(pressure_angle_rad)
+    # u_c = pi/4 - (hf - rho) tan(alpha) - rho / cos(alpha) >= 0, in modules
+    return (math.pi / 4 - dedendum_factor * t) / (1 / c - t)
+
+
+def _check_rack_tooth_fits(clean: Mapping[str, Any]) -> None:
+    alpha = math.radians(clean["pressure_angle_deg"])
+    hf = clean["dedendum_factor"]
+    if max_root_fillet_factor(alpha, hf) <= 0:
+        raise GearInputError(BY_FIELD["dedendum_factor"].name, hf,
+                             f"below {math.pi / 4 / math.tan(alpha):.4g} at this pressure angle",
+                             "the basic rack tooth comes to a point before its tip")

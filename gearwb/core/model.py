@@ -1,0 +1,67 @@
+"""What a designed pair is: the dataclasses ``design`` fills and ``checks``,
+``profile``, ``report`` and the FreeCAD layer read."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .findings import Finding, status_of, summary_of
+from .inputs import GearPairInputs
+
+
+@dataclass(frozen=True)
+class WheelDesign:
+    """One wheel of the pair. Radii and lengths in mm, angles in radians."""
+    name: str                       # "Pinion" or "Gear"
+    teeth: int
+    shift: float                    # profile shift coefficient x
+    pitch_radius: float
+    base_radius: float
+    tip_radius: float
+    root_radius: float
+    working_pitch_radius: float
+    thinning: float                 # tooth thickness removed on the pitch circle, mm
+    tooth_thickness: float          # on the reference pitch circle, after thinning
+    half_thickness_angle: float     # half the angular tooth thickness at the pitch circle
+    tip_thickness: float
+    tip_limit_radius: float         # eq. 7: tips beyond this interfere
+    undercut_limit_teeth: float
+    cutter: int                     # 1..8, 0 for none
+    span_teeth: int
+    span: float
+
+
+@dataclass(frozen=True)
+class PairDesign:
+    inputs: GearPairInputs
+    pinion: WheelDesign
+    gear: WheelDesign
+    ratio: float
+    standard_centre_distance: float
+    centre_distance: float          # a_w, where the wheels are placed
+    working_pressure_angle: float   # rad
+    contact_ratio: float
+    path_of_contact: float
+    backlash: float                 # j_t applied, on the working pitch circle
+    model_backlash: float
+    recommended_backlash: tuple[float, float] | None
+    recommended_source: str
+    min_pinion_teeth: float         # eq. 1 / 2 for the smaller wheel
+    root_fillet_factor: float       # as built: the input, or the full-round limit below it
+    findings: tuple[Finding, ...]
+
+    @property
+    def working_pressure_angle_deg(self) -> float:
+        return math.degrees(self.working_pressure_angle)
+
+    @property
+    def status(self) -> str:
+        return status_of(self.findings)
+
+    @property
+    def summary(self) -> str:
+        return summary_of(self.findings)
+
+    @property
+    def wheels(self) -> tuple[WheelDesign, WheelDesign]:
+        return (self.pinion, self.gear)

@@ -1,0 +1,67 @@
+"""The read-only results a pair shows (names are the design note's contract,
+section 5): property name, FreeCAD type and tooltip, and their values from a
+design. Lengths in mm, angles in degrees, as FreeCAD shows them."""
+from __future__ import annotations
+
+from typing import Union
+
+from .cutters import cutter_label
+from .model import PairDesign
+
+WHEELS = ("Pinion", "Gear")
+ResultValue = Union[float, int, str]
+
+# name: (FreeCAD type, tooltip); per wheel, "{w}" stands for Pinion and Gear
+_WHEEL_RESULTS = {
+    "{w}PitchDiameter": ("App::PropertyLength", "d = m z"),
+    "{w}BaseDiameter": ("App::PropertyLength", "d_b = d cos alpha"),
+    "{w}TipDiameter": ("App::PropertyLength", "d_a = d + 2 (k + x) m; twice the paper's R_actual"),
+    "{w}RootDiameter": ("App::PropertyLength", "d_f = d - 2 (hf - x) m"),
+    "{w}TipLimit": ("App::PropertyLength", "Eq. 7: the largest tip radius free of interference"),
+    "{w}Cutter": ("App::PropertyString", "Involute formed-cutter number, #1-#8 or none"),
+    "{w}SpanTeeth": ("App::PropertyInteger", "Teeth k spanned for the base tangent length"),
+    "{w}Span": ("App::PropertyLength", "Base tangent length W_k over k teeth, thinning included"),
+}
+RESULTS: dict[str, tuple[str, str]] = {
+    **{name.format(w=w): spec for name, spec in _WHEEL_RESULTS.items() for w in WHEELS},
+    "GearRatio": ("App::PropertyFloat", "u = zg / zp"),
+    "StandardCentreDistance": ("App::PropertyLength", "a = m (zp + zg) / 2"),
+    "CentreDistance": ("App::PropertyLength", "a_w: the distance the wheels are placed at"),
+    "WorkingPressureAngle": ("App::PropertyAngle", "alpha_w, from inv alpha_w = inv alpha + ..."),
+    "ContactRatio": ("App::PropertyFloat", "Transverse contact ratio epsilon_alpha"),
+    "Backlash": ("App::PropertyLength", "Circumferential backlash applied, on the working pitch circle"),
+    "RecommendedBacklashMin": ("App::PropertyLength", "Handbook range, low end (0: no table row)"),
+    "RecommendedBacklashMax": ("App::PropertyLength", "Handbook range, high end (0: no table row)"),
+    "MinPinionTeeth": ("App::PropertyFloat", "Eq. 1 / 2: fewest teeth free of interference"),
+    "Status": ("App::PropertyString", "OK, Warning or Error"),
+    "Findings": ("App::PropertyStringList", "Every finding: level: code: message"),
+}
+
+
+def result_values(d: PairDesign) -> dict[str, ResultValue]:
+    """The numeric results of a design (Status and Findings come with the findings)."""
+    out: dict[str, ResultValue] = {}
+    for w in d.wheels:
+        out.update({
+            f"{w.name}PitchDiameter": 2 * w.pitch_radius,
+            f"{w.name}BaseDiameter": 2 * w.base_radius,
+            f"{w.name}TipDiameter": 2 * w.tip_radius,
+            f"{w.name}RootDiameter": 2 * w.root_radius,
+            f"{w.name}TipLimit": w.tip_limit_radius,
+            f"{w.name}Cutter": cutter_label(w.cutter),
+            f"{w.name}SpanTeeth": w.span_teeth,
+            f"{w.name}Span": w.span,
+        })
+    low, high = d.recommended_backlash or (0.0, 0.0)
+    out.update({
+        "GearRatio": d.ratio,
+        "StandardCentreDistance": d.standard_centre_distance,
+        "CentreDistance": d.centre_distance,
+        "WorkingPressureAngle": d.working_pressure_angle_deg,
+        "ContactRatio": d.contact_ratio,
+        "Backlash": d.backlash,
+        "RecommendedBacklashMin": low,
+        "RecommendedBacklashMax": high,
+        "MinPinionTeeth": d.min_pinion_teeth,
+    })
+    return out

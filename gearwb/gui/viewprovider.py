@@ -1,0 +1,88 @@
+"""The pair in the GUI: its tree icon from Status, its children under it, its
+solids coloured per wheel."""
+from __future__ import annotations
+
+from typing import Any
+
+from ..core.result_schema import WHEELS
+from .icons import status_icon
+
+SOLID_COLOURS = {"Pinion": (0.24, 0.52, 0.78), "Gear": (0.90, 0.64, 0.22)}
+
+
+class ViewProviderSpurGearPair:
+    def __init__(self, vobj: Any) -> None:
+        vobj.Proxy = self
+
+    def attach(self, vobj: Any) -> None:
+        self.Object = vobj.Object
+        self.ViewObject = vobj
+
+    def updateData(self, obj: Any, prop: str) -> None:
+        # the tree asks for the icon once; a new Status must tell it to ask again
+        if prop == "Status":
+            self.ViewObject.signalChangeIcon()
+        # a new solid takes its wheel's colour; a reopened one keeps what the user chose
+        wheel = prop.removesuffix("Solid")
+        if wheel != prop and wheel in SOLID_COLOURS and not obj.Document.Restoring:
+            solid = getattr(obj, prop)
+            if solid is not None and solid.ViewObject is not None:
+                solid.ViewObject.ShapeColor = SOLID_COLOURS[wheel]
+
+    def getIcon(self) -> str:
+        # an invalid pair (bad input) keeps its last geometry but shows the error
+        return status_icon(getattr(getattr(self, "Object", None), "Status", "OK"))
+
+    def claimChildren(self) -> list[Any]:
+        obj = self.Object
+        out = []
+        for role in WHEELS:
+            solid, sketch = getattr(obj, f"{role}Solid", None), getattr(obj, f"{role}Sketch", None)
+            # an extrusion shows its sketch under itself
+            out.append(solid if solid is not None else sketch)
+        return [o for o in out if o is not None]
+
+    def doubleClicked(self, vobj: Any) -> bool:
+        import FreeCADGui as Gui
+
+        Gui.ActiveDocument.setEdit(vobj.Object.Name, 0)
+        return True
+
+    def setEdit(self, vobj: Any, mode: int = 0) -> bool:
+        if mode != 0:
+            return False
+        import FreeCADGui as Gui
+
+        from .taskpanel import SpurGearPairTaskPanel
+
+        Gui.Control.showDialog(SpurGearPairTaskPanel(pair=vobj.Object))
+        return True
+
+    def unsetEdit(self, vobj: Any, mode: int = 0) -> bool:
+        import FreeCADGui as Gui
+
+        if Gui.Control.activeDialog():
+            Gui.Control.closeDialog()
+        return True
+
+    def onDelete(self, vobj: Any, subelements: Any) -> bool:
+        obj = vobj.Object
+        doc = obj.Document
+        for name in ("PinionSolid", "GearSolid", "PinionSketch", "GearSketch"):
+            child = getattr(obj, name, None)
+            if child is not None:
+                setattr(obj, name, None)
+                doc.removeObject(child.Name)
+        return True
+
+    def dumps(self) -> None:
+        return None
+
+    def loads(self, state: Any) -> None:
+        return None
+
+    def __getstate__(self) -> None:
+        return None
+
+    def __setstate__(self, state: Any) -> None:
+        return None
