@@ -19,10 +19,13 @@ class GearPairWorkbench(FreeCADGui.Workbench):
     def Initialize(self):
         from gearwb.gui import commands as gui_commands, preferences_page
 
+        from gearwb.gui.icons import warn_if_svg_unreadable
+
         gui_commands.register()
         self.appendToolbar("Gear Pair", gui_commands.COMMANDS)
         self.appendMenu("&Gear Pair", gui_commands.COMMANDS)
         preferences_page.register()
+        warn_if_svg_unreadable()
 
     def Activated(self):
         pass

@@ -8,6 +8,7 @@
 #   bash run.sh test-here [pytest args]                the whole suite on this machine's FreeCAD only
 #   bash run.sh lint                                   flake8 on the tree, mypy on gearwb/core
 #   bash run.sh bench                                  every benchmark, as a table
+#   bash run.sh soak [N]                               N random edits through the real feature (1,000)
 #   bash run.sh table2 [pinion gear]                   the paper's Table 2
 #   bash run.sh screenshots                            regenerate the README's screenshots
 #   bash run.sh install | uninstall                    link the workbench into FreeCAD's Mod folder
@@ -49,6 +50,8 @@ case "$cmd" in
     exec "$PY" -m gearwb build "$@" ;;
   test)
     . /etc/os-release
+    host=${VERSION_CODENAME:-}
+    grep -q sid /etc/debian_version 2>/dev/null && host=sid  # sid names the next testing release
     set +e
     bash "$here/run.sh" lint; lint_code=$?
     leg() {  # name, command...: runs a leg, times it, keeps its exit code
@@ -60,9 +63,9 @@ case "$cmd" in
     }
     summary=("lint and types: exit $lint_code")
     failed=$lint_code
-    leg "this machine ($VERSION_CODENAME)" bash "$here/run.sh" test-here "$@"
+    leg "this machine ($host)" bash "$here/run.sh" test-here "$@"
     for release in bookworm trixie sid; do
-      [ "$release" = "${VERSION_CODENAME:-}" ] || leg "$release root" bash "$here/.ci/other-freecad.sh" "$release" "$@"
+      [ "$release" = "$host" ] || leg "$release root" bash "$here/.ci/other-freecad.sh" "$release" "$@"
     done
     printf 'run.sh: %s\n' "${summary[@]}"
     [ "$failed" -eq 0 ] ;;
@@ -75,11 +78,18 @@ case "$cmd" in
   test-here)
     headless
     need_packages python3-pytest python3-hypothesis python3-matplotlib freecad xvfb xauth
+    # FreeCAD 1.1 runs on Qt 6, which reads SVG icons only with this plugin
+    if dpkg-query -W -f='${Status}' libqt6gui6 2>/dev/null | grep -q "ok installed"; then
+      need_packages qt6-svg-plugins
+    fi
     "$PY" -c 'import FreeCAD; print("run.sh: testing on FreeCAD " + ".".join(FreeCAD.Version()[:3]))'
     exec "$PY" -m pytest -q -p no:cacheprovider tests "$@" ;;
   bench)
     headless
     exec "$PY" tests/benchmark.py "$@" ;;
+  soak)
+    headless
+    exec "$PY" tests/soak.py "$@" ;;
   screenshots)
     headless
     need_packages freecad xvfb xauth
@@ -91,5 +101,5 @@ case "$cmd" in
     headless
     exec "$PY" -m gearwb "$cmd" "$@" ;;
   *)
-    sed -n '2,14p' "$0"; exit 2 ;;
+    sed -n '2,15p' "$0"; exit 2 ;;
 esac

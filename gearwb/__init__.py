@@ -23,7 +23,7 @@ __version__ = "0.2.0"
 __all__ = [
     "BacklashBy", "BacklashSource", "Finding", "GearError", "GearExportError",
     "GearGeometryError", "GearInputError", "GearPairInputs", "Level", "MeshCheck", "PairDesign",
-    "WheelDesign", "check_mesh", "design_pair", "make_spur_gear_pair",
+    "WheelDesign", "check_mesh", "design_pair", "make_spur_gear_pair", "revive_pairs",
 ]
 
 
@@ -46,3 +46,20 @@ def check_mesh(pair: Any, steps: int = 60, cycle_pitches: float = 1.0) -> MeshCh
     from .app.mesh_check import check_mesh as check
 
     return check(pair, steps, cycle_pitches)
+
+
+def revive_pairs(pairs: list[Any]) -> None:
+    """Give pairs whose proxy was saved as null (the file was saved where gearwb
+    was not installed) their proxy again, and in the GUI their view provider."""
+    import FreeCAD as App
+
+    from .app.feature import revive
+
+    for pair in pairs:
+        revive(pair)
+        if App.GuiUp and pair.ViewObject is not None and pair.ViewObject.Proxy is None:
+            from .gui.viewprovider import ViewProviderSpurGearPair
+
+            ViewProviderSpurGearPair(pair.ViewObject)
+        App.Console.PrintMessage(f"{pair.Label}: gearwb took the pair up again "
+                                 "(the file was saved without gearwb); recompute to rebuild it\n")

@@ -5,6 +5,7 @@ import json
 import math
 import os
 import re
+import subprocess
 
 import FreeCAD as App
 import Part
@@ -106,8 +107,6 @@ ONE_LINE_DXF = "0\nSECTION\n2\nENTITIES\n0\nLINE\n8\n0\n10\n0\n20\n0\n30\n0\n11\
 def read_dxf_with_freecad(path, tmp_path):
     """FreeCAD's own DXF importer, in freecadcmd (whose Python sees Draft and
     PySide): (arc radii, sample vertex points), or None where it fails."""
-    import subprocess
-
     (tmp_path / "read.py").write_text(DXF_READER)
     out = tmp_path / "read.json"
     code = f"import sys; sys.argv += [{path!r}, {str(out)!r}]; exec(open({str(tmp_path / 'read.py')!r}).read())"
@@ -179,7 +178,7 @@ def test_svg_paths_lie_on_the_placed_outlines(pair, tmp_path):
 def test_existing_files_are_replaced_only_when_asked(pair, tmp_path):
     path = tmp_path / "p.json"
     path.write_text("mine")
-    with pytest.raises(GearExportError, match="exists; pass overwrite=True"):
+    with pytest.raises(GearExportError, match="p.json exists in .*; pass overwrite=True"):
         export_json(pair, str(path))
     assert path.read_text() == "mine"
     with pytest.raises(GearExportError, match="exists"):
@@ -189,23 +188,83 @@ def test_existing_files_are_replaced_only_when_asked(pair, tmp_path):
     assert json.loads(path.read_text())["schema"] == JSON_SCHEMA
 
 
-def test_unwritable_paths_say_so_and_write_nothing_else(pair, tmp_path):
+def test_a_missing_folder_is_named_and_only_the_named_file_is_written(pair, tmp_path):
     with pytest.raises(GearExportError, match="does not exist"):
         export_svg(pair, str(tmp_path / "missing" / "p.svg"))
-    locked = tmp_path / "locked"
-    locked.mkdir()
-    os.chmod(locked, 0o500)
-    try:
-        if os.access(str(locked), os.W_OK):  # root ignores permissions: use a path under /proc
-            target = "/proc/gearwb-cannot-write.json"
-        else:
-            target = str(locked / "p.json")
-        with pytest.raises(GearExportError, match="cannot write"):
-            export_json(pair, target)
-    finally:
-        os.chmod(locked, 0o700)
     before = sorted(os.listdir(tmp_path))
     export_points(pair, "Gear", str(tmp_path / "g.txt"))
     assert sorted(os.listdir(tmp_path)) == sorted(before + ["g.txt"])
     with pytest.raises(GearExportError, match="wheel = 'Rack'"):
         export_points(pair, "Rack", str(tmp_path / "r.txt"))
+
+
+EXPORT_ONE = {"gear_pair.json": export_json, "gear_pair_equations.txt": export_equations,
+              "gear_pair.dxf": export_dxf, "gear_pair.svg": export_svg, "gear_pair.step": export_step,
+              "pinion_points.txt": lambda pair, path: export_points(pair, "Pinion", path)}
+
+
+@pytest.fixture
+def mounted(tmp_path):
+    """mount(options) -> a folder on a fresh tmpfs with those options; unmounted after.
+    The tests run as root (CI, the Debian roots), where a read-only folder or a
+    full disk can only be made this way: permissions do not stop root."""
+    made = []
+
+    def mount(options):
+        folder = tmp_path / f"mnt{len(made)}"
+        folder.mkdir()
+        run = subprocess.run(["mount", "-t", "tmpfs", "-o", options, "tmpfs", str(folder)],
+                             capture_output=True, text=True)
+        assert run.returncode == 0, f"cannot mount a tmpfs here: {run.stderr}"
+        made.append(folder)
+        return folder
+
+    yield mount
+    for folder in made:
+        subprocess.run(["umount", str(folder)], check=True)
+
+
+def test_a_read_only_folder_is_refused_clearly_and_left_empty(pair, mounted):
+    folder = mounted("ro,size=1m")
+    for name, export in EXPORT_ONE.items():
+        path = str(folder / name)
+        with pytest.raises(GearExportError, match=f"cannot write {re.escape(path)}: .*[Rr]ead-only"):
+            export(pair, path)
+    assert os.listdir(folder) == []
+
+
+def test_a_full_disk_leaves_no_partial_file(pair, mounted):
+    folder = mounted("size=64k")  # the JSON fits; the STEP (about 3 MB) and the DXF do not
+    written, refused = [], []
+    for name, export in EXPORT_ONE.items():
+        try:
+            export(pair, str(folder / name))
+            written.append(name)
+        except GearExportError as e:
+            assert str(folder / name) in str(e) and ("space" in str(e) or "disk full" in str(e)), e
+            refused.append(name)
+    assert "gear_pair.step" in refused and "gear_pair.dxf" in refused and "gear_pair.json" in written
+    # only whole files: the written ones read back, the refused ones are not there at all
+    assert sorted(os.listdir(folder)) == sorted(written)
+    json.load(open(folder / "gear_pair.json"))
+
+
+def test_a_failed_replace_keeps_the_old_file(pair, mounted):
+    folder = mounted("size=64k")
+    path = folder / "gear_pair.dxf"
+    path.write_text("the user's own drawing")
+    with pytest.raises(GearExportError):
+        export_dxf(pair, str(path), overwrite=True)
+    assert path.read_text() == "the user's own drawing" and os.listdir(folder) == ["gear_pair.dxf"]
+
+
+def test_a_folder_named_in_any_script(pair, tmp_path):
+    folder = tmp_path / "Zahnräder – ü" / "歯車"
+    folder.mkdir(parents=True)
+    written = gearwb.app.exports.export_all(pair, str(folder))
+    assert len(written) == 7 and all(os.path.isfile(p) for p in written.values())
+    data = json.load(open(written["parameters (JSON)"], encoding="utf-8"))
+    assert data["inputs"]["PinionTeeth"]["value"] == pair.PinionTeeth
+    step = Part.Shape()
+    step.read(written["STEP"])
+    assert step.Volume == pytest.approx(pair.PinionSolid.Shape.Volume + pair.GearSolid.Shape.Volume, rel=1e-6)

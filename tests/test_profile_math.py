@@ -81,3 +81,12 @@ def test_profile_shift_moves_the_form_and_root():
     _, w1, p1 = outline(PinionProfileShift=0.5)
     assert w1.root_radius - w0.root_radius == pytest.approx(1.0)
     assert p1.form_radius > p0.form_radius
+
+
+def test_tip_circle_inside_the_base_circle_cannot_be_built_and_says_why():
+    # found by the soak: 8 teeth, k = 0.01, x = -0.5 leave the tip 0.5 mm inside the base circle
+    d = design_pair(Module=2, PinionTeeth=8, GearTeeth=30, AddendumFactor=0.01, PinionProfileShift=-0.5)
+    assert d.pinion.tip_radius < d.pinion.base_radius
+    assert math.isfinite(d.contact_ratio) and d.status == "Error"
+    with pytest.raises(GearGeometryError, match="tip circle .* inside the base circle"):
+        wheel_profile(d, d.pinion)

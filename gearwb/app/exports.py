@@ -4,15 +4,15 @@ of the two outlines. Each writes exactly the file it is given and nothing
 else; an existing file is replaced only with ``overwrite=True``."""
 from __future__ import annotations
 
-import contextlib
 import json
 import math
 import os
-from typing import Any, Iterator
+from typing import Any
 
 from ..core.errors import GearExportError
 from ..core.input_schema import INPUTS, MAKE_SOLIDS
 from ..core.result_schema import RESULTS, WHEELS
+from .file_writing import written_file, written_path
 from .quantities import plain
 
 JSON_SCHEMA = "gearwb.spur-gear-pair"
@@ -24,22 +24,6 @@ JSON_SCHEMA_VERSION = 1
 # doubling) so an interpolating spline cannot swing out.
 DEFLECTION_MM = 1e-4
 CORNER_STEP_MM = 1e-4
-
-
-@contextlib.contextmanager
-def _writing(path: str, overwrite: bool, mode: str = "w") -> Iterator[Any]:
-    folder = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(folder):
-        raise GearExportError(f"cannot write {path}: the folder {folder} does not exist")
-    if os.path.exists(path) and not overwrite:
-        raise GearExportError(f"{path} exists; pass overwrite=True (or choose Replace) to replace it")
-    try:
-        encoding = {} if "b" in mode else {"encoding": "utf-8"}
-        f = open(path, mode if overwrite else mode.replace("w", "x"), **encoding)
-    except OSError as e:
-        raise GearExportError(f"cannot write {path}: {e.strerror}") from None
-    with f:
-        yield f
 
 
 UNITS = {"App::PropertyAngle": "deg", "App::PropertyLength": "mm", "App::PropertyDistance": "mm"}
@@ -64,7 +48,7 @@ def export_json(pair: Any, path: str, overwrite: bool = False) -> str:
     doc = {"schema": JSON_SCHEMA, "schema_version": JSON_SCHEMA_VERSION, "label": pair.Label,
            **{group: {n: {"value": v, "unit": u} for n, (v, u) in values.items()}
               for group, values in params.items()}}
-    with _writing(path, overwrite) as f:
+    with written_file(path, overwrite) as f:
         json.dump(doc, f, indent=1)
         f.write("\n")
     return path
@@ -85,7 +69,7 @@ def export_equations(pair: Any, path: str, overwrite: bool = False) -> str:
             else:
                 text = '"' + str(value).replace('"', "'") + '"'
             lines.append(f'"{name}" = {text}' + (f"   ' {unit}" if unit else ""))
-    with _writing(path, overwrite) as f:
+    with written_file(path, overwrite) as f:
         f.write("\n".join(lines) + "\n")
     return path
 
@@ -132,7 +116,7 @@ def export_points(pair: Any, wheel: str, path: str, overwrite: bool = False) -> 
     if wheel not in WHEELS:
         raise GearExportError(f"wheel = {wheel!r} is invalid; valid: one of {', '.join(WHEELS)}")
     points = outline_points(getattr(pair, f"{wheel}Sketch"))
-    with _writing(path, overwrite) as f:
+    with written_file(path, overwrite) as f:
         f.writelines(f"{p.x:.9f} {p.y:.9f} {p.z:.9f}\n" for p in points)
     return path
 
@@ -143,9 +127,12 @@ def export_step(pair: Any, path: str, overwrite: bool = False) -> str:
     solids = [getattr(pair, f"{w}Solid") for w in WHEELS]
     if any(s is None for s in solids):
         raise GearExportError("STEP needs the solids: set MakeSolids to true")
-    with _writing(path, overwrite, "wb"):
-        pass  # claims the name (or fails) before OCC writes there
-    Part.Compound([s.Shape for s in solids]).exportStep(os.path.abspath(path))
+    with written_path(path, overwrite) as temporary:
+        try:
+            Part.Compound([s.Shape for s in solids]).exportStep(temporary)
+        except Part.OCCError as e:
+            raise GearExportError(f"cannot write {path}: the STEP writer failed ({e}); "
+                                  "is the disk full or the folder read-only?") from None
     return path
 
 
@@ -159,7 +146,7 @@ def export_dxf(pair: Any, path: str, overwrite: bool = False) -> str:
             body += _dxf_entity(edge, wheel.upper())
     text = "\n".join([*_dxf_tables(), "0", "SECTION", "2", "ENTITIES", *body, "0", "ENDSEC",
                       "0", "EOF", ""])
-    with _writing(path, overwrite) as f:
+    with written_file(path, overwrite) as f:
         f.write(text)
     return path
 
@@ -208,7 +195,7 @@ def export_svg(pair: Any, path: str, overwrite: bool = False) -> str:
     text = (f'<svg xmlns="http://www.w3.org/2000/svg" width="{view[2]:.3f}mm" height="{view[3]:.3f}mm" '
             f'viewBox="{" ".join(f"{v:.6f}" for v in view)}">\n'
             f"<title>{pair.Label}: {pair.Label2}</title>\n" + "\n".join(paths) + "\n</svg>\n")
-    with _writing(path, overwrite) as f:
+    with written_file(path, overwrite) as f:
         f.write(text)
     return path
 

@@ -90,8 +90,9 @@ class SpurGearPair:
         for name, value in result_values(d).items():
             setattr(obj, name, value)
         placements = wheel_placements(obj.Placement, d)
-        # FaceWidth alone changes only the solids: the outlines stay as they are
-        key = (d.inputs.with_properties(FaceWidth=1.0), tuple(str(p) for p in placements))
+        # FaceWidth alone changes only the solids: the outlines stay as they are.
+        # Placements compare as their exact numbers (their text keeps six digits).
+        key = (d.inputs.with_properties(FaceWidth=1.0), tuple(_numbers(p) for p in placements))
         if key != getattr(self, "_built", None):
             try:
                 profiles = [wheel_profile(d, w) for w in d.wheels]
@@ -100,7 +101,7 @@ class SpurGearPair:
                 raise
             self._write_sketches(obj, d, profiles, placements)
             self._built = key
-        self._flag(obj, d.findings + mesh_check_findings(obj, d.inputs))
+        self._flag(obj, d.findings + mesh_check_findings(obj, d.inputs) + unknown_property_findings(obj))
         keep = obj.Placement
         obj.Shape = _working_pitch_circles(d)
         obj.Placement = keep
@@ -164,6 +165,27 @@ def mesh_check_findings(obj: Any, inputs: GearPairInputs) -> tuple[Finding, ...]
                     "overlapping: " + "; ".join(obj.MeshCheckSummary)),)
 
 
+def unknown_property_findings(obj: Any) -> tuple[Finding, ...]:
+    """A note naming the properties a newer gearwb added (kept in the file, not used)."""
+    unknown = sorted(name for name in obj.PropertiesList
+                     if _DYNAMIC in obj.getPropertyStatus(name) and name not in _OURS)
+    if not unknown:
+        return ()
+    return (Finding(Level.INFO, "unknown-property",
+                    "saved by a newer gearwb? this version keeps but does not use "
+                    + ", ".join(unknown)),)
+
+
+# The Property::Dynamic status bit (added by addProperty): 21 on FreeCAD 0.20, 1.0 and 1.1.
+_DYNAMIC = 21
+_OURS = frozenset(["GearWbType", MAKE_SOLIDS.name, *(s.name for s in INPUTS), *RESULTS,
+                   *MESH_CHECK_RECORD, *CHILDREN])
+
+
+def _numbers(placement: Any) -> tuple[float, ...]:
+    return (*placement.Base, *placement.Rotation.Q)
+
+
 def wheel_placements(pair: Any, d: PairDesign) -> tuple[Any, Any]:
     """The wheels' sketch placements inside the pair's placement (``placement``)."""
     z = App.Vector(0, 0, 1)
@@ -191,6 +213,15 @@ def _report(label: str, findings: tuple[Finding, ...]) -> None:
 
 
 ViewProviderFactory = Callable[[Any], Any]
+
+
+def revive(obj: Any) -> None:
+    """The pair's proxy again, where the file holds a null one: the feature as it
+    would be restored, touched so that the next recompute rebuilds it."""
+    proxy = SpurGearPair.__new__(SpurGearPair)
+    obj.Proxy = proxy
+    proxy.onDocumentRestored(obj)
+    obj.touch()
 
 
 def make_spur_gear_pair(doc: Any = None, view_provider: Optional[ViewProviderFactory] = None,

@@ -88,6 +88,10 @@ def wheel_profile(d: PairDesign, w: WheelDesign) -> ToothProfile:
     if undercut:
         beta_flank = _fillet_meets_involute(fillet, beta_root, beta_flank, w.base_radius,
                                             base_point_angle, w.name)
+    if w.tip_radius <= w.base_radius:
+        raise GearGeometryError(f"{w.name}: the tip circle ({w.tip_radius:.4f} mm) lies inside the base "
+                                f"circle ({w.base_radius:.4f} mm): the teeth have no involute flank; raise "
+                                "the addendum or the profile shift")
     form_point = fillet(np.array([beta_flank]))[0][0]
     form_radius = float(np.hypot(*form_point))
     tip_angle = base_point_angle - float(inv(math.acos(w.base_radius / w.tip_radius)))

@@ -76,8 +76,9 @@ def contact_ratio(ra1: FloatOrArray, rb1: FloatOrArray, ra2: FloatOrArray, rb2: 
 
 def path_of_contact(ra1: FloatOrArray, rb1: FloatOrArray, ra2: FloatOrArray, rb2: FloatOrArray,
                     a_w: FloatOrArray, alpha_w: FloatOrArray) -> FloatOrArray:
-    """Length of the path of contact, mm."""
-    return (np.sqrt(ra1**2 - rb1**2) + np.sqrt(ra2**2 - rb2**2)
+    """Length of the path of contact, mm. A tip circle inside its base circle has
+    no involute to contribute: its part of the path is zero, not imaginary."""
+    return (np.sqrt(np.maximum(ra1**2 - rb1**2, 0.0)) + np.sqrt(np.maximum(ra2**2 - rb2**2, 0.0))
             - a_w * np.sin(alpha_w))
 
 

@@ -1,0 +1,202 @@
+"""A soak: N random input sets (valid, invalid and extreme) through the real
+feature in one document, saving and reopening it every 100 steps. Every
+outcome must be valid geometry agreeing with the design core (measured tip and
+root radii, centre distance) or a clear error with the last good geometry
+kept; the process's memory must not keep growing.
+
+    bash run.sh soak [N] [--seed S]        (N defaults to 1,000)
+
+Prints the counts, the slowest recompute with its inputs, and the peak memory;
+exits 1 on any failure. tests/test_soak.py runs it with N = 200.
+"""
+from __future__ import annotations
+
+import argparse
+import collections
+import os
+import random
+import sys
+import tempfile
+import time
+
+import FreeCAD as App
+
+import gearwb
+from gearwb.app.quantities import plain
+from gearwb.core.errors import GearError
+from gearwb.core.input_schema import INPUTS, MAX_TEETH
+from gearwb.core.profile import wheel_profile
+
+SAVE_EVERY = 100
+MEMORY_GROWTH_LIMIT_MB = 200.0
+SIZE_TOL_MM = 1e-6
+SHIFTS = (-1.0, 1.5)
+
+
+# per input: (typical valid value, valid values at the ends of the range, invalid values)
+def _choices(rng: random.Random) -> dict:
+    return {
+        "Module": (rng.uniform(0.5, 6), [0.05, 100.0], [0.0, -1.0, 150.0]),
+        "PressureAngle": (rng.choice([20.0, rng.uniform(14.5, 30)]), [0.5, 44.9],
+                          [0.0, 45.0, 60.0]),
+        "PinionTeeth": (rng.randint(12, 60), [3, 4, MAX_TEETH], [2, 0, MAX_TEETH + 1]),
+        "GearTeeth": (rng.randint(12, 150), [3, 400, MAX_TEETH], [1, MAX_TEETH + 1]),
+        "AddendumFactor": (rng.choice([1.0, rng.uniform(0.8, 1.2)]), [0.01, 1.3], [0.0, -0.5]),
+        "DedendumFactor": (rng.choice([1.25, rng.uniform(1.25, 1.4)]), [1.6, 1.01], [0.9, 6.0]),
+        "RootFilletFactor": (rng.choice([0.38, rng.uniform(0.1, 0.38)]), [0.0, 0.5], [-0.1]),
+        "PinionProfileShift": (rng.choice([0.0, rng.uniform(-0.5, 1.0)]), list(SHIFTS), [6.0]),
+        "GearProfileShift": (rng.choice([0.0, rng.uniform(-0.5, 1.0)]), list(SHIFTS), [-6.0]),
+        "BacklashSource": (rng.choice(["Model", "Recommended", "Custom", "None"]), ["None"], []),
+        "CustomBacklash": (rng.uniform(0, 0.3), [0.0], [-0.1, 1e6]),
+        "BacklashBy": (rng.choice(["ToothThinning", "CentreDistance"]), ["CentreDistance"], []),
+    }  # no invalid choices: FreeCAD's enumerations refuse them before gearwb sees them
+
+
+EXTREME, INVALID = 0.08, 0.03   # the chance, per input, of a value at a range end, or past it
+
+
+def random_inputs(rng: random.Random) -> dict:
+    """One random input set, every input drawn: mostly typical, sometimes at the
+    ends of its valid range, now and then invalid (about two sets in three are valid)."""
+    out = {}
+    for name, (typical, extremes, invalid) in _choices(rng).items():
+        r = rng.random()
+        out[name] = rng.choice(invalid) if r < INVALID and invalid else rng.choice(extremes) if r < INVALID + EXTREME \
+            else typical
+    return out
+
+
+def rss_mb() -> float:
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
+
+
+def radii(sketch) -> tuple[float, float]:
+    """(largest, smallest) distance of the outline's vertices from the wheel's
+    centre: the tip arcs end on the tip circle, the root arcs and fillets on the
+    root circle (test_sketch probes the curves between them)."""
+    centre = sketch.Placement.Base
+    distances = [(v.Point - centre).Length for v in sketch.Shape.Vertexes]
+    return max(distances), min(distances)
+
+
+def geometry(pair) -> tuple:
+    return (pair.PinionSketch.GeometryCount, pair.GearSketch.GeometryCount,
+            round(pair.PinionSketch.Shape.Length, 9), round(pair.GearSketch.Shape.Length, 9))
+
+
+class Soak:
+    def __init__(self, steps: int, seed: int) -> None:
+        self.steps, self.rng = steps, random.Random(seed)
+        self.counts: collections.Counter = collections.Counter()
+        self.failures: list[str] = []
+        self.slowest = (0.0, {})
+        self.memory: list[float] = []
+        self.folder = tempfile.mkdtemp(prefix="gearwb-soak-")
+        self.doc = App.newDocument("soak")
+        self.pair = gearwb.make_spur_gear_pair(self.doc, MakeSolids=False)
+
+    def fail(self, step: int, what: str, inputs: dict) -> None:
+        self.failures.append(f"step {step}: {what}; inputs {inputs}")
+
+    def step(self, n: int) -> None:
+        pair, doc = self.pair, self.doc
+        before = geometry(pair)
+        for name, value in random_inputs(self.rng).items():
+            setattr(pair, name, value)
+        t0 = time.perf_counter()
+        doc.recompute()
+        took = time.perf_counter() - t0
+        current = {s.name: plain(getattr(pair, s.name)) for s in INPUTS}
+        if took > self.slowest[0]:
+            self.slowest = (took, current)
+        try:
+            d = gearwb.design_pair(**current)
+            for w in d.wheels:
+                wheel_profile(d, w)
+        except GearError as e:
+            self.counts["refused"] += 1
+            self.counts["error: " + ("input" if isinstance(e, gearwb.GearInputError) else "geometry")] += 1
+            if "Invalid" not in pair.State or pair.Status != "Error":
+                self.fail(n, f"refused by the core ({e}) but the pair is {pair.State} / {pair.Status}", current)
+            elif not any(str(e) in f for f in pair.Findings):
+                self.fail(n, f"the findings do not say why: {list(pair.Findings)}", current)
+            elif geometry(pair) != before:
+                self.fail(n, "the last good geometry was not kept", current)
+            return
+        except Exception as e:  # the core itself broke: a bug, never a user's error
+            self.fail(n, f"the core raised {type(e).__name__}: {e}", current)
+            return
+        self.counts["built"] += 1
+        for f in d.findings:
+            if f.level >= gearwb.Level.WARNING:
+                self.counts[f"{f.level.label}: {f.code}"] += 1
+        if d.status != "OK":
+            self.counts["flagged"] += 1
+        if not all(o.State == ["Up-to-date"] for o in doc.Objects):
+            self.fail(n, f"states {[(o.Name, o.State) for o in doc.Objects]}", current)
+            return
+        if pair.Status != d.status or abs(pair.CentreDistance.Value - d.centre_distance) > 1e-9:
+            self.fail(n, f"results {pair.Status}/{pair.CentreDistance} against the core's "
+                         f"{d.status}/{d.centre_distance}", current)
+        gear_centre = pair.GearSketch.Placement.Base
+        if abs(gear_centre.x - d.centre_distance) > 1e-9 or abs(gear_centre.y) > 1e-9:
+            self.fail(n, f"gear placed at {gear_centre}, not ({d.centre_distance}, 0)", current)
+        for sketch, w in ((pair.PinionSketch, d.pinion), (pair.GearSketch, d.gear)):
+            tip, root = radii(sketch)
+            if abs(tip - w.tip_radius) > SIZE_TOL_MM or abs(root - w.root_radius) > SIZE_TOL_MM:
+                self.fail(n, f"{w.name} radii {tip}, {root} against {w.tip_radius}, {w.root_radius}", current)
+
+    def save_and_reopen(self, n: int) -> None:
+        path = os.path.join(self.folder, "soak.FCStd")
+        before = geometry(self.pair), list(self.pair.Findings)
+        self.doc.saveAs(path)
+        App.closeDocument(self.doc.Name)
+        self.doc = App.openDocument(path)
+        self.pair = self.doc.getObject("SpurGearPair")
+        if (geometry(self.pair), list(self.pair.Findings)) != before:
+            self.fail(n, "the reopened document differs from the saved one", {})
+        self.counts["saved and reopened"] += 1
+
+    def run(self) -> int:
+        start = time.perf_counter()
+        for n in range(1, self.steps + 1):
+            self.step(n)
+            if n % SAVE_EVERY == 0 or n == self.steps:
+                self.save_and_reopen(n)
+            if n % 10 == 0:
+                self.memory.append(rss_mb())
+        App.closeDocument(self.doc.Name)
+        took = time.perf_counter() - start
+        growth = self.memory_growth_mb()
+        print(f"soak: {self.steps} steps in {took:.1f} s")
+        for what, count in sorted(self.counts.items()):
+            print(f"  {what:34} {count}")
+        print(f"  slowest recompute: {self.slowest[0] * 1e3:.0f} ms for {self.slowest[1]}")
+        print(f"  peak memory: {max(self.memory, default=rss_mb()):.0f} MB; growth over the second half "
+              f"{growth:.1f} MB")
+        if growth > MEMORY_GROWTH_LIMIT_MB:
+            self.failures.append(f"memory keeps growing: {growth:.1f} MB over the second half")
+        for f in self.failures:
+            print("  FAILED " + f)
+        return 1 if self.failures else 0
+
+    def memory_growth_mb(self) -> float:
+        """Memory at the end of the run less memory at its middle: caches and the
+        first big wheels are in by then, so what grows after is a leak."""
+        if len(self.memory) < 4:
+            return 0.0
+        half = len(self.memory) // 2
+        return min(self.memory[-3:]) - min(self.memory[half - 1:half + 2])
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("steps", nargs="?", type=int, default=1000)
+    parser.add_argument("--seed", type=int, default=1)
+    opts = parser.parse_args(argv)
+    return Soak(opts.steps, opts.seed).run()
+
+
+if __name__ == "__main__":
+    sys.exit(main())

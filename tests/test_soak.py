@@ -1,0 +1,23 @@
+"""The soak (tests/soak.py) as CI runs it: 200 random input sets through the
+real feature, the document saved and reopened on the way."""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+from conftest import FREECAD_LIB_DIRS, ROOT
+
+
+def test_200_random_input_sets_build_or_fail_clearly():
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([ROOT, *FREECAD_LIB_DIRS]))
+    run = subprocess.run([sys.executable, os.path.join(ROOT, "tests", "soak.py"), "200", "--seed", "7"],
+                         capture_output=True, text=True, timeout=1200, env=env, cwd=ROOT)
+    out = run.stdout + run.stderr
+    assert run.returncode == 0, out[-4000:]
+    assert "FAILED" not in out and "soak: 200 steps" in out, out[-4000:]
+    counts = dict(line.rsplit(None, 1) for line in out.splitlines()
+                  if line.startswith("  ") and line.rsplit(None, 1)[-1].isdigit())
+    counts = {k.strip(): int(v) for k, v in counts.items()}
+    # the run meant something: most sets built, some refused, the file went round twice
+    assert counts["built"] > 100 and counts["refused"] > 10 and counts["saved and reopened"] == 2
