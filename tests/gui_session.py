@@ -264,6 +264,19 @@ def edit_then_cancel():
 
 
 @step
+def default_pair():
+    """A new user's first pair: the command, then OK with the defaults."""
+    doc = new_document("Default")
+    Gui.runCommand(commands().SPUR_GEAR_PAIR)
+    wait(200)
+    press(QtGui.QDialogButtonBox.Ok)
+    wait(300)
+    pair = pair_of(doc)
+    _, item = tree_item(pair.Label)
+    return {"Status": pair.Status, "Label2": pair.Label2, "tree_icon": nearest_icon(item, status_icons())}
+
+
+@step
 def insert_then_cancel():
     doc = new_document("InsertCancel")
     Gui.runCommand(commands().SPUR_GEAR_PAIR)

@@ -138,12 +138,29 @@ def codes(d, level=None):
     return {f.code for f in d.findings if level is None or f.level is level}
 
 
-def test_default_pair_checks():
+def test_default_pair_is_ok():
+    # eq. 9 gives 0.05, the handbook 0.08-0.13: with the paper's model that is a note
     d = design_pair()
-    assert codes(d, Level.WARNING) == {"backlash-range"}  # eq. 9 gives 0.05, handbook 0.08-0.13
-    assert codes(d, Level.ERROR) == set()
-    assert {"cutter", "backlash", "recommended-backlash"} <= codes(d, Level.INFO)
-    assert d.status == "Warning"
+    assert codes(d, Level.WARNING) == set() and codes(d, Level.ERROR) == set()
+    assert {"cutter", "backlash", "recommended-backlash", "backlash-range"} <= codes(d, Level.INFO)
+    assert d.status == "OK"
+
+
+@pytest.mark.parametrize("source, backlash", [("Custom", 0.2), ("Custom", 0.05)])
+def test_a_chosen_backlash_outside_the_handbook_range_warns(source, backlash):
+    d = design_pair(BacklashSource=source, CustomBacklash=backlash)
+    assert codes(d, Level.WARNING) == {"backlash-range"} and d.status == "Warning"
+
+
+def test_min_teeth_warns_for_standard_teeth_and_notes_for_shifted_ones():
+    # 14 teeth against 30: z_min = 14.2 for standard teeth
+    standard = design_pair(PinionTeeth=14, GearTeeth=30, BacklashSource="Recommended")
+    assert standard.min_pinion_teeth > 14 and "min-teeth" in codes(standard, Level.WARNING)
+    # shifted by 0.3 it neither interferes nor is undercut: eq. 2 is a note beside them
+    shifted = design_pair(PinionTeeth=14, GearTeeth=30, PinionProfileShift=0.3, BacklashSource="Recommended")
+    assert "min-teeth" in codes(shifted, Level.INFO)
+    assert not {"interference", "undercut"} & codes(shifted, Level.WARNING)
+    assert shifted.status == "OK"
 
 
 def test_pointed_teeth_are_an_error():

@@ -137,6 +137,10 @@ def test_results_read_only_and_named_as_the_contract(pair):
 
 
 def test_flags_in_the_tree(doc, pair):
+    assert pair.Status == "OK" and pair.Label2 == "OK"  # a new user's first pair
+    pair.BacklashSource = "Custom"
+    pair.CustomBacklash = 0.2
+    doc.recompute()
     assert pair.Status == "Warning" and pair.Label2 == "Warning: backlash-range"
     pair.BacklashSource = "Recommended"
     doc.recompute()
@@ -337,12 +341,12 @@ def test_findings_reach_the_report_view_once_per_change(tmp_path):
         "import sys; sys.path.insert(0, %r)\n"
         "import FreeCAD as App, gearwb\n"
         "doc = App.newDocument('r')\n"
-        "p = gearwb.make_spur_gear_pair(doc)\n"
+        "p = gearwb.make_spur_gear_pair(doc, BacklashSource='Custom', CustomBacklash=0.2)\n"
         "p.touch(); doc.recompute()\n"
         "p.FaceWidth = 12; doc.recompute()\n"
-        "p.Module = 2.5; doc.recompute()\n" % ROOT)
+        "p.Module = 3; doc.recompute()\n" % ROOT)
     out = subprocess.run(["freecadcmd", "-c", f"exec(open({str(script)!r}).read())"],
                          capture_output=True, text=True, timeout=300)
     lines = [line for line in (out.stdout + out.stderr).splitlines() if "backlash-range" in line]
     assert len(lines) == 2, out.stdout + out.stderr
-    assert "0.0500 mm" in lines[0] and "0.0625 mm" in lines[1]
+    assert "0.0800-0.1300 mm" in lines[0] and "0.1000-0.1500 mm" in lines[1]

@@ -108,6 +108,10 @@ def test_cancel_on_an_edited_pair_restores_it(gui):
     assert seen["states"] == [["Up-to-date"]]
 
 
+def test_a_new_users_first_pair_is_ok(gui):
+    assert saw(gui, "default_pair") == {"Status": "OK", "Label2": "OK", "tree_icon": "OK"}
+
+
 def test_cancel_on_a_new_pair_leaves_the_document_untouched(gui):
     seen = saw(gui, "insert_then_cancel")
     assert seen == {"objects": 0, "closed": True, "undo_names": []}

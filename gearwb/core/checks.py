@@ -41,13 +41,18 @@ def _root_fillet(d: PairDesign) -> Iterable[Finding]:
 
 
 def _min_teeth(d: PairDesign) -> Iterable[Finding]:
+    """Eq. 2 is the rule for standard teeth: a warning on an unshifted wheel; on a
+    shifted one a note, since the interference and undercut checks decide there."""
     small = min(d.wheels, key=lambda w: w.teeth)
     if v.fewer_than_min_teeth(small.teeth, d.min_pinion_teeth):
-        yield Finding(Level.WARNING, "min-teeth",
+        shifted = small.shift != 0
+        yield Finding(Level.INFO if shifted else Level.WARNING, "min-teeth",
                       f"{small.name.lower()} has {small.teeth} teeth, fewer than "
                       f"z_min = {d.min_pinion_teeth:.2f} (eq. 2, u = "
                       f"{max(d.ratio, 1 / d.ratio):.4g}, k = {d.inputs.addendum_factor:g}) "
-                      "for standard teeth free of interference")
+                      "for standard teeth free of interference"
+                      + (f"; with x = {small.shift:g} the interference and undercut checks decide"
+                         if shifted else ""))
 
 
 def _interference(d: PairDesign) -> Iterable[Finding]:
@@ -75,9 +80,14 @@ def _backlash(d: PairDesign) -> Iterable[Finding]:
     yield Finding(Level.INFO, "recommended-backlash",
                   f"recommended {low:.4f}-{high:.4f} mm ({d.recommended_source})")
     if d.backlash > 0 and not v.backlash_in_range(d.backlash, low, high):
-        yield Finding(Level.WARNING, "backlash-range",
+        # the paper's model lies below the handbook range on purpose (its Table 2:
+        # "more confined" backlash): with it the comparison is a note, not a warning
+        model = i.backlash_source is BacklashSource.MODEL
+        yield Finding(Level.INFO if model else Level.WARNING, "backlash-range",
                       f"backlash {d.backlash:.4f} mm is outside the recommended "
-                      f"{low:.4f}-{high:.4f} mm")
+                      f"{low:.4f}-{high:.4f} mm" + ("; the paper's model is tighter than the "
+                                                    "handbook by design (choose Recommended to "
+                                                    "follow the handbook)" if model else ""))
 
 
 def _cutters(d: PairDesign) -> Iterable[Finding]:
