@@ -26,7 +26,8 @@ need_packages() {
   echo "run.sh: installing ${missing[*]} from Debian's packages" >&2
   local sudo=""
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -q >&2
+  # a mirror snapshot's sid Release file can be past its Valid-Until date
+  $sudo apt-get -o Acquire::Check-Valid-Until=false update -q >&2
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}" >&2
 }
 

@@ -27,7 +27,10 @@ if [ ! -x "$root/usr/bin/apt-get" ]; then
   $sudo mkdir -p "$root"
   $sudo debootstrap --variant=minbase "$release" "$root" ${mirror:+"$mirror"} >&2
 fi
-if ! $sudo chroot "$root" dpkg-query -W $packages >/dev/null 2>&1; then
+missing=$(for p in $packages; do
+  $sudo chroot "$root" dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || echo "$p"
+done)
+if [ -n "$missing" ]; then
   # sid's Release file can be past its Valid-Until date on a mirror snapshot
   $sudo chroot "$root" apt-get -o Acquire::Check-Valid-Until=false update -q >&2
   $sudo chroot "$root" env DEBIAN_FRONTEND=noninteractive \

@@ -15,6 +15,7 @@ from .core.errors import GearError, GearExportError, GearGeometryError, GearInpu
 from .core.findings import Finding, Level
 from .core.input_schema import BacklashBy, BacklashSource
 from .core.inputs import GearPairInputs
+from .core.mesh_kinematics import FINE_STEPS
 from .core.mesh_result import MeshCheck
 from .core.model import PairDesign, WheelDesign
 
@@ -41,8 +42,9 @@ def make_spur_gear_pair(doc: Any = None, **inputs: Any) -> Any:
     return make(doc, view_provider=view_provider, **inputs)
 
 
-def check_mesh(pair: Any, steps: int = 60, cycle_pitches: float = 1.0) -> MeshCheck:
-    """The kinematic mesh check of a placed pair (``gearwb.app.mesh_check``)."""
+def check_mesh(pair: Any, steps: int = FINE_STEPS, cycle_pitches: float = 1.0) -> MeshCheck:
+    """The kinematic mesh check of a pair in a document (``gearwb.core.mesh_kinematics``):
+    play, transmission error, contact and overlap over the cycle."""
     from .app.mesh_check import check_mesh as check
 
     return check(pair, steps, cycle_pitches)

@@ -85,6 +85,33 @@ def bench_pair() -> list[tuple[str, str]]:
     return rows
 
 
+def bench_mesh_check() -> list[tuple[str, str]]:
+    """The live check (every recompute), the Check mesh command's check, and
+    gearwb 0.1's OCC check (now the tests' oracle) on the same pair."""
+    import FreeCAD as App
+    from gearwb import check_mesh, design_pair, make_spur_gear_pair
+    from gearwb.core.mesh_kinematics import FINE_STEPS, LIVE_STEPS, mesh_check_curves
+    from gearwb.core.profile import wheel_profile
+
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from occ_mesh_oracle import occ_check_mesh
+
+    rows = []
+    for z1, z2 in ((20, 40), (20, 100), (40, 400)):
+        doc = App.newDocument("bench_mesh")
+        pair = make_spur_gear_pair(doc, PinionTeeth=z1, GearTeeth=z2, MakeSolids=False)
+        d = design_pair(PinionTeeth=z1, GearTeeth=z2)
+        profiles = [wheel_profile(d, w) for w in d.wheels]  # as the recompute has them
+        live = best_of(lambda: mesh_check_curves(d, *profiles, steps=LIVE_STEPS), 5)
+        fine = best_of(lambda: check_mesh(pair, steps=FINE_STEPS), 3)
+        occ = best_of(lambda: occ_check_mesh(pair, steps=12), 1) * 60 / 12
+        rows.append((f"mesh check {z1}/{z2}: live in the recompute ({LIVE_STEPS} steps) / command ({FINE_STEPS})",
+                     f"{live * 1e3:.1f} ms / {fine * 1e3:.0f} ms; the OCC check of 0.1: "
+                     f"{occ:.1f} s for 60 steps ({occ / (fine * 60 / FINE_STEPS):,.0f}x slower a step)"))
+        App.closeDocument(doc.Name)
+    return rows
+
+
 STARTUP_PROBE = """
 import json, os, time
 import FreeCADGui as Gui
@@ -136,7 +163,7 @@ def bench_gui_startup() -> list[tuple[str, str]]:
             ("GUI start-up cost of gearwb's InitGui.py", f"{min(initgui) * 1e3:.2f} ms")]
 
 
-BENCHES = [bench_design, bench_sketch, bench_pair, bench_gui_startup]
+BENCHES = [bench_design, bench_sketch, bench_pair, bench_mesh_check, bench_gui_startup]
 
 
 def main() -> int:

@@ -293,16 +293,18 @@ def mesh_check_animation_export():
     pair = made_pair(doc, BacklashSource="Recommended")
     Gui.Selection.clearSelection()
     Gui.Selection.addSelection(pair)
-    seen = {"active": [Gui.Command.get(n).isActive() for n in (c.CHECK_MESH, c.ANIMATE, c.EXPORT)]}
+    pair_commands = (c.CHECK_MESH, c.ANIMATE, c.EXPORT)
+    seen = {"active": [Gui.Command.get(n).isActive() for n in pair_commands]}
+    started = QtCore.QTime.currentTime()
     Gui.runCommand(c.CHECK_MESH)
+    seen["check_ms"] = started.msecsTo(QtCore.QTime.currentTime())
     wait(300)
     dialog = mw().findChild(QtGui.QDialog, "GearWbMeshCheck")
     seen["dialog"] = dialog.findChild(QtGui.QLabel, "summary").text() if dialog else None
     seen["plot_width"] = dialog.findChildren(QtGui.QLabel)[0].pixmap().width() if dialog else 0
     if dialog:
         dialog.close()
-    seen["record"] = {"for_these_inputs": bool(pair.MeshCheckFor), "overlap": pair.MeshCheckOverlap,
-                      "summary": list(pair.MeshCheckSummary)}
+    seen["live"] = [pair.MeasuredBacklashMin.Value, pair.MeasuredBacklashMax.Value]
     start = pair.PinionSolid.Placement.Rotation.Angle
     Gui.runCommand(c.ANIMATE)
     wait(500)

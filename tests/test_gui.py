@@ -134,12 +134,12 @@ def test_screenshots_saved(gui):
 def test_mesh_check_animation_and_export_commands(gui):
     seen = saw(gui, "mesh_check_animation_export")
     assert seen["active"] == [True, True, True]
-    assert "backlash over the cycle" in seen["dialog"]
+    # the recommended backlash, 0.105 mm, measured at every step, in the dialog and on the pair
+    low, high = (float(v) for v in seen["dialog"].split("backlash over the cycle ")[1].split(" mm")[0].split("-"))
+    assert low == pytest.approx(0.105, abs=1e-4) and high == pytest.approx(0.105, abs=1e-4)  # 0.1 um
+    assert seen["live"] == pytest.approx([0.105, 0.105], abs=1e-4)
     assert seen["plot_width"] > 300
-    record = seen["record"]
-    assert record["for_these_inputs"] and record["overlap"] is False
-    # the recommended backlash, 0.105 mm, measured at every step
-    assert "0.105000-0.105000 mm" in record["summary"][0]
+    assert seen["check_ms"] < 1000  # the whole command, plot and dialog included
     assert seen["animation_turned_deg"] > 3
     assert seen["animation_restored"] and seen["states_after_animation"] == [["Up-to-date"]]
     assert seen["exported"] == sorted(["gear_pair.json", "gear_pair_equations.txt", "gear_pair.dxf",

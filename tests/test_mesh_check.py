@@ -1,5 +1,7 @@
-"""The kinematic mesh check on real built pairs: the play it measures by turning
-the gear against the held pinion, against the backlash applied. Lengths in mm."""
+"""The kinematic mesh check on the profile's curves (numpy), against the play
+applied, against the OCC check of gearwb 0.1 (tests/occ_mesh_oracle.py, which
+measures on the built sketches with exact distance queries), and as the pair
+shows it on every recompute. Lengths in mm."""
 from __future__ import annotations
 
 import math
@@ -7,73 +9,129 @@ import math
 import pytest
 
 import gearwb
-from gearwb.app.mesh_check import check_mesh, record_on_pair
-from gearwb.app.mesh_plot import plot_mesh_check
+from gearwb.app.mesh_plot import mesh_figure, plot_mesh_check
+from gearwb.core.mesh_kinematics import mesh_check_curves
+from gearwb.core.profile import wheel_profile
+from occ_mesh_oracle import occ_check_mesh
 
 UM = 1e-3
+ORACLE_STEPS = 12   # the OCC check costs about 0.3 s a step
+
+# the issue's designs: conjugate flanks, shifted, undercut, overlapping, large
+DESIGNS = {
+    "default": {},
+    "by centre distance": dict(BacklashBy="CentreDistance"),
+    "custom 0.2": dict(BacklashSource="Custom", CustomBacklash=0.2),
+    "shifted 13/29": dict(PinionTeeth=13, GearTeeth=29, PinionProfileShift=0.4, GearProfileShift=0.1),
+    "m 5, 18/90, recommended": dict(Module=5, PinionTeeth=18, GearTeeth=90, BacklashSource="Recommended"),
+    "no backlash": dict(BacklashSource="None"),
+    "undercut 13/17": dict(Module=1, PinionTeeth=13, GearTeeth=17),
+    "addendum 1.2": dict(Module=1, PinionTeeth=10, GearTeeth=30, AddendumFactor=1.2, BacklashSource="None"),
+    "40/400": dict(PinionTeeth=40, GearTeeth=400),
+    "25 deg 11/23": dict(PressureAngle=25, PinionTeeth=11, GearTeeth=23),
+    "14.5 deg 30/31 by centre distance": dict(PressureAngle=14.5, PinionTeeth=30, GearTeeth=31,
+                                              BacklashBy="CentreDistance"),
+}
+OVERLAPPING = {"addendum 1.2"}
+CONJUGATE = set(DESIGNS) - OVERLAPPING
 
 
-def checked(doc, **inputs):
-    pair = gearwb.make_spur_gear_pair(doc, MakeSolids=False, **inputs)
-    return pair, check_mesh(pair)
+def fast_check(steps=60, **inputs):
+    d = gearwb.design_pair(**inputs)
+    return d, mesh_check_curves(d, wheel_profile(d, d.pinion), wheel_profile(d, d.gear), steps)
 
 
-def test_default_pair_play_equals_backlash_at_every_step(doc):
-    pair, m = checked(doc)
-    assert len(m.steps) == 60
-    # one angular pitch of the pinion: one base pitch along the line of action
-    assert m.steps[-1].pinion_angle_deg == pytest.approx(360 / 20 * 59 / 60)
+@pytest.mark.parametrize("name", sorted(CONJUGATE))
+def test_play_equals_the_applied_backlash_at_every_step(name):
+    d, m = fast_check(**DESIGNS[name])
+    assert not m.overlaps
     for s in m.steps:
-        assert s.play_mm == pytest.approx(0.05, abs=1 * UM)
-        assert s.clearance_mm == pytest.approx(0.05 * math.cos(math.radians(20)) / 2, abs=1e-6)
-    assert not m.overlap_steps
-    assert m.transmission_error_pp_um < 0.01       # involute: constant ratio
-    assert m.contact_ratio_seen == pytest.approx(1.6352, abs=1 / 30)
+        assert s.play_mm == pytest.approx(d.backlash, abs=0.1 * UM), (name, s)
 
 
-def test_play_by_centre_distance(doc):
-    pair, m = checked(doc, BacklashSource="Custom", CustomBacklash=0.2, BacklashBy="CentreDistance")
-    for s in m.steps:
-        assert s.play_mm == pytest.approx(0.2, abs=1 * UM)
-    assert not m.overlap_steps
+@pytest.mark.parametrize("name", sorted(DESIGNS))
+def test_agrees_with_the_occ_check_on_the_built_sketches(doc, name):
+    pair = gearwb.make_spur_gear_pair(doc, MakeSolids=False, **DESIGNS[name])
+    oracle = occ_check_mesh(pair, steps=ORACLE_STEPS)
+    fast = gearwb.check_mesh(pair, steps=ORACLE_STEPS)
+    assert fast.overlaps == bool(oracle.overlap_steps) == (name in OVERLAPPING)
+    for a, b in zip(fast.steps, oracle.steps):
+        assert a.pinion_angle_deg == pytest.approx(b.pinion_angle_deg, abs=1e-12)
+        assert a.play_mm == pytest.approx(b.play_mm, abs=0.1 * UM), (name, a, b)
 
 
-def test_no_backlash_no_play_no_overlap(doc):
-    pair, m = checked(doc, BacklashSource="None")
-    assert max(s.play_mm for s in m.steps) < 1e-6
-    assert not m.overlap_steps and m.max_overlap_area_mm2 < 1e-6
+def start_of_active_profile(d, wheel, mate):
+    """Where the mate's tip meets the wheel's flank: the end of the path of contact,
+    sqrt(rb^2 + (a_w sin a_w - sqrt(ra_mate^2 - rb_mate^2))^2)."""
+    reach = d.centre_distance * math.sin(d.working_pressure_angle)
+    return math.hypot(wheel.base_radius, reach - math.sqrt(mate.tip_radius ** 2 - mate.base_radius ** 2))
 
 
-def test_tips_engaging_below_the_form_circle_overlap(doc):
-    # k = 1.2 against a rack whose straight flank ends 1.0 m below the pitch line:
-    # the gear tip meets the pinion's fillet, which is not conjugate (eq. 6-8 agrees)
-    pair, m = checked(doc, Module=1, PinionTeeth=10, GearTeeth=30, AddendumFactor=1.2,
-                      BacklashSource="None")
-    assert any(f.startswith("warning: interference") for f in pair.Findings)
-    assert len(m.overlap_steps) > 30 and m.max_overlap_area_mm2 > 1e-5
-    record_on_pair(pair, m)
+@pytest.mark.parametrize("name", ["default", "custom 0.2", "m 5, 18/90, recommended", "40/400"])
+def test_contact_runs_from_the_start_of_active_profile_to_the_tip(name):
+    d, m = fast_check(steps=240, **DESIGNS[name])
+    step = math.pi * 2 * d.pinion.base_radius / d.pinion.teeth / 240   # travel along the line a step
+    for span, wheel, mate in ((m.pinion_contact_span_mm, d.pinion, d.gear),
+                              (m.gear_contact_span_mm, d.gear, d.pinion)):
+        assert span[1] == pytest.approx(wheel.tip_radius, abs=step)
+        assert span[0] == pytest.approx(start_of_active_profile(d, wheel, mate), abs=step)
+
+
+def test_default_pair_transmission_error_and_contact_ratio():
+    d, m = fast_check()
+    # involute flanks: a constant ratio; the measured TE is sampling noise, nanometres
+    assert m.transmission_error_pp_um < 0.02
+    assert m.contact_ratio_seen == pytest.approx(d.contact_ratio, abs=1 / 30)
+    tip = min(d.centre_distance - d.pinion.tip_radius - d.gear.root_radius,
+              d.centre_distance - d.gear.tip_radius - d.pinion.root_radius)
+    assert m.tip_clearance_mm == pytest.approx(tip, abs=1e-12) == pytest.approx(0.25 * 2, abs=1e-12)
+
+
+def test_overlap_has_a_depth_and_no_play():
+    _, m = fast_check(**DESIGNS["addendum 1.2"])
+    assert len(m.overlap_steps) > 30 and m.max_overlap_depth_mm > 1 * UM
+    assert all(m.steps[i].play_mm == 0 for i in m.overlap_steps)
+
+
+def test_the_pair_shows_the_check_on_every_recompute(doc):
+    pair = gearwb.make_spur_gear_pair(doc, MakeSolids=False)
+    assert pair.MeasuredBacklashMin.Value == pytest.approx(0.05, abs=0.1 * UM)
+    assert pair.MeasuredBacklashMax.Value == pytest.approx(0.05, abs=0.1 * UM)
+    assert pair.MeasuredContactRatio == pytest.approx(pair.ContactRatio, abs=1 / 12)
+    assert 0 <= pair.TransmissionError < 1.0  # microradians
+    for name in ("MeasuredBacklashMin", "MeasuredBacklashMax", "MeasuredContactRatio", "TransmissionError"):
+        assert pair.getGroupOfProperty(name) == "Results" and "ReadOnly" in pair.getEditorMode(name)
+    pair.BacklashSource = "Custom"
+    pair.CustomBacklash = 0.12
+    doc.recompute()
+    assert pair.MeasuredBacklashMin.Value == pytest.approx(0.12, abs=0.1 * UM)
+
+
+def test_an_overlap_is_an_error_at_once_and_goes_when_mended(doc):
+    pair = gearwb.make_spur_gear_pair(doc, MakeSolids=False, **DESIGNS["addendum 1.2"])
     assert pair.Status == "Error"
-    assert any(f.startswith("error: overlap: the kinematic mesh check") for f in pair.Findings)
-    pair.GearTeeth = 31  # the check was for other inputs: the finding goes
+    assert any(f.startswith("error: overlap: the built wheels overlap") for f in pair.Findings)
+    pair.AddendumFactor = 1.0
     doc.recompute()
     assert not any("overlap" in f for f in pair.Findings)
+    assert pair.MeasuredBacklashMin.Value == pytest.approx(0, abs=0.1 * UM)  # BacklashSource None
 
 
-def test_generated_pinion_clears_the_interference_eq7_predicts(doc):
-    # 13 / 17 interferes by eq. 6-8 for unmodified flanks, but the rack that cut the
-    # pinion removed that material (undercut): the built pair turns freely
-    pair, m = checked(doc, Module=1, PinionTeeth=13, GearTeeth=17)
-    assert any(f.startswith("warning: interference") for f in pair.Findings)
-    assert not m.overlap_steps
-    assert min(s.play_mm for s in m.steps) == pytest.approx(0.025, abs=1 * UM)
-
-
-def test_plot_is_written(doc, tmp_path):
+def test_plot_reads_in_micrometres_without_offset(doc, tmp_path):
     pair = gearwb.make_spur_gear_pair(doc, MakeSolids=False, PinionTeeth=25, GearTeeth=31)
-    m = check_mesh(pair, steps=12)
+    m = gearwb.check_mesh(pair, steps=24)
     png = plot_mesh_check(m, str(tmp_path / "mesh.png"))
     svg = plot_mesh_check(m, str(tmp_path / "mesh.svg"), "25 / 31")
     with open(png, "rb") as f:
         assert f.read(8) == b"\x89PNG\r\n\x1a\n"
     text = open(svg).read()
     assert "<svg" in text and "25 / 31" in text and "backlash, um" in text
+    assert math.isclose(m.backlash_min_mm, 0.05, abs_tol=0.1 * UM)
+    # the play, 50 um, reads as 50 on its axis, not as an offset "+5e1" over zeros
+    fig = mesh_figure(m)
+    fig.canvas.draw()
+    play_axis, te_axis, _ = fig.axes
+    for ax in (play_axis, te_axis):
+        assert ax.yaxis.get_offset_text().get_text() == ""
+    labels = [float(t.get_text().replace("\u2212", "-")) for t in play_axis.get_yticklabels() if t.get_text()]
+    assert min(labels) < 50 < max(labels) and max(labels) - min(labels) < 5

@@ -13,15 +13,17 @@ from typing import Any, Callable, Optional
 
 import FreeCAD as App
 
+from ..core.checks import mesh_findings
 from ..core.design import design_pair
 from ..core.errors import GearError, GearInputError
 from ..core.findings import Finding, Level, status_of, summary_of
 from ..core.input_schema import INPUTS, MAKE_SOLIDS, MAX_TEETH, tooltip
 from ..core.inputs import GearPairInputs
+from ..core.mesh_kinematics import LIVE_STEPS, mesh_check_curves
 from ..core.model import PairDesign
 from ..core.placement import gear_turn_rad
 from ..core.profile import ToothProfile, wheel_profile
-from ..core.result_schema import RESULTS, WHEELS, result_values
+from ..core.result_schema import RESULTS, WHEELS, mesh_result_values, result_values
 from .children import CHILDREN, attach_children, is_child, sync_solids
 from .quantities import plain
 from .sketch import write_wheel_sketch
@@ -32,13 +34,10 @@ TYPE_ID = "SpurGearPair"
 # silently reaches the validation instead, and is reported there.
 _TEETH_CONSTRAINT = (0, 100 * MAX_TEETH, 1)
 
-# What the last kinematic mesh check found, and for which inputs (mesh_check).
-MESH_CHECK_RECORD: dict[str, tuple[str, str]] = {
-    "MeshCheckFor": ("App::PropertyString", "The inputs the last mesh check was run for"),
-    "MeshCheckOverlap": ("App::PropertyBool", "The last mesh check found the wheels overlapping"),
-    "MeshCheckOverlapArea": ("App::PropertyFloat", "Largest common area of the wheels seen, mm^2"),
-    "MeshCheckSummary": ("App::PropertyStringList", "What the last mesh check measured"),
-}
+# Kept by gearwb 0.1 (text lines) and an unreleased layout (properties): the
+# mesh check now runs on every recompute, so a file's old record is dropped.
+_OLD_MESH_RECORDS = ("MeshCheck", "MeshCheckFor", "MeshCheckOverlap", "MeshCheckOverlapArea",
+                     "MeshCheckSummary")
 
 
 def add_properties(obj: Any) -> None:
@@ -54,11 +53,10 @@ def add_properties(obj: Any) -> None:
             setattr(obj, spec.name, (spec.default, *_TEETH_CONSTRAINT))
         else:
             setattr(obj, spec.name, spec.default)
-    for group, properties in (("Results", RESULTS), ("Mesh check", MESH_CHECK_RECORD)):
-        for name, (kind, tip) in properties.items():
-            if name not in obj.PropertiesList:
-                obj.addProperty(kind, name, group, tip)
-                obj.setEditorMode(name, 1)  # read-only in the property view
+    for name, (kind, tip) in RESULTS.items():
+        if name not in obj.PropertiesList:
+            obj.addProperty(kind, name, "Results", tip)
+            obj.setEditorMode(name, 1)  # read-only in the property view
     for name, tip in CHILDREN.items():
         if name not in obj.PropertiesList:
             # hidden links: the children depend on the pair, not the other way
@@ -100,8 +98,12 @@ class SpurGearPair:
                 self._flag(obj, d.findings + (Finding(Level.ERROR, "geometry", str(e)),))
                 raise
             self._write_sketches(obj, d, profiles, placements)
+            # the mesh check on the same curves, a few milliseconds: never stale
+            self._mesh = mesh_check_curves(d, *profiles, steps=LIVE_STEPS)
             self._built = key
-        self._flag(obj, d.findings + mesh_check_findings(obj, d.inputs) + unknown_property_findings(obj))
+        for name, value in mesh_result_values(self._mesh).items():
+            setattr(obj, name, value)
+        self._flag(obj, d.findings + mesh_findings(self._mesh) + unknown_property_findings(obj))
         keep = obj.Placement
         obj.Shape = _working_pitch_circles(d)
         obj.Placement = keep
@@ -129,8 +131,9 @@ class SpurGearPair:
             sync_solids(obj)
 
     def onDocumentRestored(self, obj: Any) -> None:
-        if "MeshCheck" in obj.PropertiesList:  # gearwb 0.1 kept the record as text lines
-            obj.removeProperty("MeshCheck")
+        for name in _OLD_MESH_RECORDS:
+            if name in obj.PropertiesList:
+                obj.removeProperty(name)
         add_properties(obj)
         if not all(is_child(getattr(obj, f"{w}Sketch"), obj) for w in WHEELS):
             # a pasted copy still points at the original's children
@@ -151,20 +154,6 @@ class SpurGearPair:
     __setstate__ = loads
 
 
-def mesh_check_key(inputs: GearPairInputs) -> str:
-    """What a mesh check was run for: the inputs, as text."""
-    return repr(sorted(inputs.as_properties().items()))
-
-
-def mesh_check_findings(obj: Any, inputs: GearPairInputs) -> tuple[Finding, ...]:
-    """An error finding while the last mesh check, run for these very inputs,
-    found the wheels overlapping; nothing once the inputs have changed."""
-    if obj.MeshCheckFor != mesh_check_key(inputs) or not obj.MeshCheckOverlap:
-        return ()
-    return (Finding(Level.ERROR, "overlap", "the kinematic mesh check found the wheels "
-                    "overlapping: " + "; ".join(obj.MeshCheckSummary)),)
-
-
 def unknown_property_findings(obj: Any) -> tuple[Finding, ...]:
     """A note naming the properties a newer gearwb added (kept in the file, not used)."""
     unknown = sorted(name for name in obj.PropertiesList
@@ -178,8 +167,7 @@ def unknown_property_findings(obj: Any) -> tuple[Finding, ...]:
 
 # The Property::Dynamic status bit (added by addProperty): 21 on FreeCAD 0.20, 1.0 and 1.1.
 _DYNAMIC = 21
-_OURS = frozenset(["GearWbType", MAKE_SOLIDS.name, *(s.name for s in INPUTS), *RESULTS,
-                   *MESH_CHECK_RECORD, *CHILDREN])
+_OURS = frozenset(["GearWbType", MAKE_SOLIDS.name, *(s.name for s in INPUTS), *RESULTS, *CHILDREN])
 
 
 def _numbers(placement: Any) -> tuple[float, ...]:

@@ -13,6 +13,7 @@ from . import verdicts as v
 from .cutters import cutter_label, cutter_range
 from .findings import Finding, Level
 from .inputs import BacklashSource
+from .mesh_result import MeshCheck
 from .model import PairDesign
 
 
@@ -150,3 +151,14 @@ CHECKS: tuple[Callable[[PairDesign], Iterable[Finding]], ...] = (
     _pressure_angle, _root_fillet, _min_teeth, _interference, _backlash, _cutters, _undercut,
     _pointed, _contact_ratio, _tip_clearance,
 )
+
+
+def mesh_findings(check: MeshCheck) -> tuple[Finding, ...]:
+    """What the kinematic mesh check adds: an error where the built wheels overlap."""
+    if not check.overlaps:
+        return ()
+    return (Finding(Level.ERROR, "overlap",
+                    f"the built wheels overlap at {len(check.overlap_steps)} of {len(check.steps)} "
+                    f"steps of the mesh cycle, up to {check.max_overlap_depth_mm * 1e3:.3f} um deep: "
+                    "a tip meets its mate below the involute; reduce the addendum or shift the "
+                    "wheels"),)

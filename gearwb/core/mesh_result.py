@@ -3,6 +3,7 @@ the cycle, the figures a designer reads from them, and the series its plot
 draws. Lengths in mm (um where a name says so), angles in radians unless named."""
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -11,10 +12,11 @@ import numpy as np
 @dataclass(frozen=True)
 class MeshStep:
     pinion_angle_deg: float
-    clearance_mm: float              # closest approach, gear centred in its play
+    clearance_mm: float              # the smaller flank gap, gear at its nominal place
     play_mm: float                   # circumferential, on the gear's working pitch circle
-    drive_angle_rad: float           # gear turned from centred to touch the driving flank
+    drive_angle_rad: float           # gear turned from nominal to touch the driving flank
     pairs_in_contact: int            # at the drive-side touch
+    overlap_depth_mm: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -24,6 +26,15 @@ class MeshCheck:
     working_pitch_radius_mm: float   # of the gear
     overlap_steps: tuple[int, ...] = field(default=())
     max_overlap_area_mm2: float = 0.0
+    max_overlap_depth_mm: float = 0.0
+    tip_clearance_mm: float = math.nan    # the smaller of the two tip-to-root clearances
+    # the radii between which the drive-side flanks touch over the cycle, on each wheel
+    pinion_contact_span_mm: tuple[float, float] = (math.nan, math.nan)
+    gear_contact_span_mm: tuple[float, float] = (math.nan, math.nan)
+
+    @property
+    def overlaps(self) -> bool:
+        return bool(self.overlap_steps)
 
     @property
     def backlash_min_mm(self) -> float:
@@ -55,6 +66,12 @@ class MeshCheck:
         return (max(te) - min(te)) * self.working_pitch_radius_mm * 1e3
 
     @property
+    def transmission_error_pp_urad(self) -> float:
+        """Peak to peak, as an angle of the gear, microradians."""
+        te = self.transmission_error_rad
+        return (max(te) - min(te)) * 1e6
+
+    @property
     def contact_ratio_seen(self) -> float:
         return sum(s.pairs_in_contact for s in self.steps) / len(self.steps)
 
@@ -66,9 +83,16 @@ class MeshCheck:
             f"{self.transmission_error_pp_um:.4f} um peak to peak; contact ratio seen "
             f"{self.contact_ratio_seen:.3f}",
         ]
+        if not math.isnan(self.tip_clearance_mm):
+            p0, p1 = self.pinion_contact_span_mm
+            g0, g1 = self.gear_contact_span_mm
+            lines.append(f"tip clearance {self.tip_clearance_mm:.4f} mm; drive-side contact on the "
+                         f"pinion from r = {p0:.4f} to {p1:.4f} mm, on the gear from r = {g0:.4f} "
+                         f"to {g1:.4f} mm")
         if self.overlap_steps:
             lines.append(f"overlap at {len(self.overlap_steps)} of {len(self.steps)} steps, "
-                         f"up to {self.max_overlap_area_mm2:.6f} mm^2")
+                         f"up to {self.max_overlap_depth_mm * 1e3:.3f} um deep"
+                         + (f", {self.max_overlap_area_mm2:.6f} mm^2" if self.max_overlap_area_mm2 else ""))
         return lines
 
     def plot_series(self) -> dict[str, np.ndarray]:

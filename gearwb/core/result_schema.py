@@ -6,6 +6,7 @@ from __future__ import annotations
 from typing import Union
 
 from .cutters import cutter_label
+from .mesh_result import MeshCheck
 from .model import PairDesign
 
 WHEELS = ("Pinion", "Gear")
@@ -33,6 +34,11 @@ RESULTS: dict[str, tuple[str, str]] = {
     "RecommendedBacklashMin": ("App::PropertyLength", "Handbook range, low end (0: no table row)"),
     "RecommendedBacklashMax": ("App::PropertyLength", "Handbook range, high end (0: no table row)"),
     "MinPinionTeeth": ("App::PropertyFloat", "Eq. 1 / 2: fewest teeth free of interference"),
+    "MeasuredBacklashMin": ("App::PropertyLength", "Least play the mesh check measured over one "
+                            "angular pitch, on the gear's working pitch circle"),
+    "MeasuredBacklashMax": ("App::PropertyLength", "Largest play the mesh check measured"),
+    "MeasuredContactRatio": ("App::PropertyFloat", "Tooth pairs in contact, averaged over the cycle"),
+    "TransmissionError": ("App::PropertyFloat", "Peak to peak, microradians of the gear"),
     "Status": ("App::PropertyString", "OK, Warning or Error"),
     "Findings": ("App::PropertyStringList", "Every finding: level: code: message"),
 }
@@ -65,3 +71,13 @@ def result_values(d: PairDesign) -> dict[str, ResultValue]:
         "MinPinionTeeth": d.min_pinion_teeth,
     })
     return out
+
+
+def mesh_result_values(check: MeshCheck) -> dict[str, ResultValue]:
+    """The results the kinematic mesh check adds, run on every recompute."""
+    return {
+        "MeasuredBacklashMin": check.backlash_min_mm,
+        "MeasuredBacklashMax": check.backlash_max_mm,
+        "MeasuredContactRatio": check.contact_ratio_seen,
+        "TransmissionError": check.transmission_error_pp_urad,
+    }
