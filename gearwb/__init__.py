@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from .core.centre_distance import Candidate, design_for
 from .core.design import design_pair
 from .core.errors import GearError, GearExportError, GearGeometryError, GearInputError
 from .core.findings import Finding, Level
@@ -22,7 +23,7 @@ from .core.model import PairDesign, WheelDesign
 __version__ = "0.2.0"
 
 __all__ = [
-    "BacklashBy", "BacklashSource", "Finding", "GearError", "GearExportError",
+    "BacklashBy", "Candidate", "design_for", "BacklashSource", "Finding", "GearError", "GearExportError",
     "GearGeometryError", "GearInputError", "GearPairInputs", "Level", "MeshCheck", "PairDesign",
     "WheelDesign", "check_mesh", "design_pair", "make_spur_gear_pair", "revive_pairs",
 ]

@@ -2,6 +2,8 @@
 
   report [Property=value ...]     the design report of a pair (defaults otherwise)
   table2 [PINION GEAR]            the paper's Table 2 for that pair (default 20 40)
+  design-for DISTANCE RATIO [--pressure-angle DEG] [--tolerance REL] [--modules M,M,...]
+                                  candidate pairs for a centre distance (mm) and a ratio
   build [--out DIR] [--gui] [Property=value ...]
                                   build the pair in FreeCAD: document, STEP, report
   install | uninstall             link the workbench into FreeCAD's Mod folder
@@ -65,6 +67,8 @@ def _run(command: str, args: list[str]) -> int:
         return 0
     if command == "build":
         return _build(args)
+    if command == "design-for":
+        return _design_for(args)
     if command in ("install", "uninstall"):
         from .app import install
 
@@ -98,3 +102,27 @@ def _open_in_gui(document: str) -> None:
         print("gearwb: --gui needs a display and the freecad package; the files are written")
     else:
         subprocess.Popen(["freecad", os.path.abspath(document)])
+
+
+def _design_for(args: Sequence[str]) -> int:
+    parser = argparse.ArgumentParser(prog="gearwb design-for",
+                                     description="Candidate pairs for a centre distance and a ratio.")
+    parser.add_argument("distance", type=float, help="centre distance, mm")
+    parser.add_argument("ratio", type=float, help="gear teeth over pinion teeth")
+    parser.add_argument("--pressure-angle", type=float, default=20.0, help="deg (default 20)")
+    parser.add_argument("--tolerance", type=float, default=0.01, help="relative ratio tolerance (0.01)")
+    parser.add_argument("--modules", help="comma-separated modules, mm (default: ISO 54)")
+    opts = parser.parse_args(list(args))
+    from .core.centre_distance import design_for
+
+    modules = [float(m) for m in opts.modules.split(",")] if opts.modules else None
+    found = design_for(opts.distance, opts.ratio, pressure_angle=opts.pressure_angle,
+                       modules=modules, ratio_tolerance=opts.tolerance)
+    print(f"pairs at {opts.distance:g} mm for ratio {opts.ratio:g} (best first):")
+    print(f"{'module':>7} {'teeth':>9} {'x1':>8} {'x2':>8} {'ratio':>8} {'contact':>8} "
+          f"{'sliding':>15}  status")
+    for c in found:
+        print(f"{c.module:>7g} {c.pinion_teeth:>4}/{c.gear_teeth:<4} {c.pinion_shift:>8.4f} "
+              f"{c.gear_shift:>8.4f} {c.ratio:>8.4f} {c.contact_ratio:>8.3f} "
+              f"{c.pinion_specific_sliding:>7.3f}/{c.gear_specific_sliding:<7.3f}  {c.status}")
+    return 0

@@ -31,7 +31,11 @@ def bench_design() -> list[tuple[str, str]]:
                                np.linspace(14.5, 30, 12), np.arange(8, 48), np.arange(12, 212, 2),
                                indexing="ij")
     t = best_of(lambda: sweep(m, a, z1, z2), 5)
+    from gearwb import design_for
+
+    found = best_of(lambda: design_for(75, 2.5), 5)
     return [("design evaluation, one pair", f"{one * 1e6:.0f} us"),
+            ("design_for(75 mm, ratio 2.5): 10 candidates, ISO 54 modules", f"{found * 1e3:.0f} ms"),
             (f"vectorized sweep, {m.size:,} designs", f"{t * 1e3:.0f} ms = {m.size / t:,.0f} designs/s")]
 
 

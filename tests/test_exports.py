@@ -51,7 +51,7 @@ def test_equations_file_reads_back(pair, tmp_path):
             found[m.group(1)] = (m.group(2), m.group(3))
     assert found["Module"] == ("2.0", "mm") and found["PinionTeeth"] == ("17", None)
     assert float(found["CentreDistance"][0]) == pytest.approx(pair.CentreDistance.Value, abs=1e-12)
-    assert found["Status"][0] == '"Warning"'
+    assert found["Status"][0] == '"OK"'  # shifted, so eq. 2 is a note; the model's backlash too
     assert set(found) >= {s.name for s in INPUTS} | (set(RESULTS) - {"Findings"})
 
 

@@ -55,6 +55,8 @@ def _compute(i: GearPairInputs) -> PairDesign:
     path = float(sizes.path_of_contact(pinion.tip_radius, pinion.base_radius,
                                        gear.tip_radius, gear.base_radius, a_w, alpha_w))
     small, large = sorted((z1, z2))
+    sliding = sizes.specific_sliding_at_roots(pinion.tip_radius, pinion.base_radius, gear.tip_radius,
+                                              gear.base_radius, a_w, alpha_w, z2 / z1)
     return PairDesign(
         inputs=i, pinion=pinion, gear=gear, ratio=z2 / z1,
         standard_centre_distance=a, centre_distance=a_w, working_pressure_angle=alpha_w,
@@ -67,6 +69,7 @@ def _compute(i: GearPairInputs) -> PairDesign:
         min_pinion_teeth=float(min_pinion_teeth(large / small, alpha, i.addendum_factor)),
         root_fillet_factor=min(i.root_fillet_factor,
                                max_root_fillet_factor(alpha, i.dedendum_factor)),
+        pinion_specific_sliding=float(sliding[0]), gear_specific_sliding=float(sliding[1]),
         findings=(),
     )
 

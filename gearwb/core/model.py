@@ -48,6 +48,8 @@ class PairDesign:
     recommended_source: str
     min_pinion_teeth: float         # eq. 1 / 2 for the smaller wheel
     root_fillet_factor: float       # as built: the input, or the full-round limit below it
+    pinion_specific_sliding: float  # the largest (at the root), negative
+    gear_specific_sliding: float
     findings: tuple[Finding, ...]
 
     @property

@@ -34,6 +34,8 @@ RESULTS: dict[str, tuple[str, str]] = {
     "RecommendedBacklashMin": ("App::PropertyLength", "Handbook range, low end (0: no table row)"),
     "RecommendedBacklashMax": ("App::PropertyLength", "Handbook range, high end (0: no table row)"),
     "MinPinionTeeth": ("App::PropertyFloat", "Eq. 1 / 2: fewest teeth free of interference"),
+    "PinionSpecificSliding": ("App::PropertyFloat", "Largest specific sliding on the pinion (at its root)"),
+    "GearSpecificSliding": ("App::PropertyFloat", "Largest specific sliding on the gear (at its root)"),
     "MeasuredBacklashMin": ("App::PropertyLength", "Least play the mesh check measured over one "
                             "angular pitch, on the gear's working pitch circle"),
     "MeasuredBacklashMax": ("App::PropertyLength", "Largest play the mesh check measured"),
@@ -69,6 +71,8 @@ def result_values(d: PairDesign) -> dict[str, ResultValue]:
         "RecommendedBacklashMin": low,
         "RecommendedBacklashMax": high,
         "MinPinionTeeth": d.min_pinion_teeth,
+        "PinionSpecificSliding": d.pinion_specific_sliding,
+        "GearSpecificSliding": d.gear_specific_sliding,
     })
     return out
 

@@ -109,3 +109,20 @@ def span_length(m: FloatOrArray, z: FloatOrArray, k: FloatOrArray, x: FloatOrArr
     + 2 x m sin a, less the thinning seen along the base tangent (thinning cos a)."""
     return (m * np.cos(alpha) * (np.pi * (k - 0.5) + z * inv(alpha))
             + 2 * x * m * np.sin(alpha) - thinning * np.cos(alpha))
+
+
+def specific_sliding_at_roots(ra1: FloatOrArray, rb1: FloatOrArray, ra2: FloatOrArray, rb2: FloatOrArray,
+                              a_w: FloatOrArray, alpha_w: FloatOrArray,
+                              ratio: FloatOrArray) -> tuple[FloatOrArray, FloatOrArray]:
+    """The largest specific sliding on each wheel: at its root, the ends of the path
+    of contact (negative there). At a point s along the line of action from the
+    pinion's tangent point T1 (of T1 T2 = a_w sin a_w), the flank radii are s and
+    T1T2 - s, and the pinion's specific sliding is 1 - (T1T2 - s) / (u s), the gear's
+    1 - u s / (T1T2 - s), u = z2 / z1. The pinion's root meets the gear's tip at
+    s = T1T2 - sqrt(ra2^2 - rb2^2); the gear's root the pinion's tip at sqrt(ra1^2 - rb1^2)."""
+    t1t2 = a_w * np.sin(alpha_w)
+    s_pinion_root = t1t2 - np.sqrt(np.maximum(ra2**2 - rb2**2, 0.0))
+    s_gear_root = np.sqrt(np.maximum(ra1**2 - rb1**2, 0.0))
+    pinion = 1 - (t1t2 - s_pinion_root) / (ratio * s_pinion_root)
+    gear = 1 - ratio * s_gear_root / (t1t2 - s_gear_root)
+    return pinion, gear

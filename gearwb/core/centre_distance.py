@@ -1,0 +1,193 @@
+"""Design from what the designer knows: a centre distance and a ratio.
+
+``design_for(75, 2.5)`` returns candidate pairs, best first: modules from the
+ISO 54 series, tooth counts that hit the ratio within the tolerance, and the
+profile shifts that make the working centre distance exactly the target, the
+shift sum from the working pressure angle (no backlash in the centre distance:
+backlash by tooth thinning) and split between the wheels for equal specific
+sliding at the two roots. Only pairs whose checks pass are kept: no error, no
+interference, no undercut (unless allowed), contact ratio at least 1.2, and
+both outlines buildable.
+
+Ranking: by ratio error; then by the magnitude of the shift sum (how little
+shift is needed); then by how far the two roots' specific sliding is from
+balanced; then first-choice modules before second-choice ones.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Iterable, Iterator
+
+import numpy as np
+
+from .design import design_pair
+from .errors import GearError, GearInputError
+from .findings import Level
+from .input_schema import MAX_TEETH
+from .involute import inv
+from .model import PairDesign
+from .profile import wheel_profile
+from .sizes import specific_sliding_at_roots
+from .verdicts import CONTACT_RATIO_WARN
+
+# ISO 54 (1996) modules, mm: first choice, then second choice
+ISO54_FIRST = (0.1, 0.12, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.8, 1, 1.25, 1.5, 2, 2.5, 3, 4, 5, 6,
+               8, 10, 12, 16, 20, 25, 32, 40, 50)
+ISO54_SECOND = (0.11, 0.14, 0.18, 0.22, 0.28, 0.35, 0.45, 0.55, 0.7, 0.75, 0.9, 1.125, 1.375, 1.75,
+                2.25, 2.75, 3.5, 4.5, 5.5, 7, 9, 11, 14, 18, 22, 28, 36, 45)
+SHIFT_SUM_RANGE = (-1.0, 2.0)   # beyond this the teeth point or undercut long before
+SHIFT_RANGE = (-1.0, 1.5)       # per wheel, where the split looks
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A pair that meets the target: the design note's fields, and its design."""
+    module: float
+    pinion_teeth: int
+    gear_teeth: int
+    pinion_shift: float
+    gear_shift: float
+    centre_distance: float
+    ratio: float
+    contact_ratio: float
+    status: str
+    series: int                  # 1: ISO 54 first choice, 2: second
+    ratio_error: float           # relative
+    pinion_specific_sliding: float
+    gear_specific_sliding: float
+    design: PairDesign
+
+    def inputs(self) -> dict[str, Any]:
+        """The property values for ``make_spur_gear_pair``."""
+        return {**self.design.inputs.as_properties()}
+
+    def rank(self) -> tuple[float, float, float, int]:
+        return (round(self.ratio_error, 9), round(abs(self.pinion_shift + self.gear_shift), 6),
+                abs(abs(self.pinion_specific_sliding) - abs(self.gear_specific_sliding)), self.series)
+
+
+def shift_sum_for(centre_distance_mm: float, module_mm: float, z1: int, z2: int,
+                  pressure_angle_rad: float) -> float:
+    """x1 + x2 that puts the wheels at ``centre_distance_mm`` (no backlash in it):
+    cos a_w = a cos a / a_w, x1 + x2 = (inv a_w - inv a)(z1 + z2) / (2 tan a).
+    NaN where no working pressure angle reaches that distance."""
+    a = module_mm * (z1 + z2) / 2
+    c = a * math.cos(pressure_angle_rad) / centre_distance_mm
+    if not 0 < c < 1:
+        return math.nan
+    alpha_w = math.acos(c)
+    return (float(inv(alpha_w)) - float(inv(pressure_angle_rad))) * (z1 + z2) / (2 * math.tan(pressure_angle_rad))
+
+
+def balanced_split(shift_sum: float, module_mm: float, z1: int, z2: int, pressure_angle_rad: float,
+                   centre_distance_mm: float, addendum_factor: float = 1.0) -> float:
+    """x1 for equal magnitudes of specific sliding at the two roots (x2 = sum - x1).
+    More shift on the pinion lowers its root sliding and raises the gear's, so the
+    imbalance falls with x1: a grid brackets its zero, four finer grids close in
+    (to 1e-7), each one numpy evaluation. Where no balance lies inside the shift
+    range, the nearer end."""
+    alpha_w = math.acos(module_mm * (z1 + z2) / 2 * math.cos(pressure_angle_rad) / centre_distance_mm)
+    rb1, rb2 = (module_mm * z / 2 * math.cos(pressure_angle_rad) for z in (z1, z2))
+
+    def imbalance(x1: np.ndarray) -> np.ndarray:
+        ra1 = module_mm * (z1 / 2 + addendum_factor + x1)
+        ra2 = module_mm * (z2 / 2 + addendum_factor + shift_sum - x1)
+        pinion, gear = specific_sliding_at_roots(ra1, rb1, ra2, rb2, centre_distance_mm, alpha_w, z2 / z1)
+        return np.abs(pinion) - np.abs(gear)
+
+    low, high = max(SHIFT_RANGE[0], shift_sum - SHIFT_RANGE[1]), min(SHIFT_RANGE[1], shift_sum - SHIFT_RANGE[0])
+    if low >= high:
+        return shift_sum / 2
+    for _ in range(5):
+        grid = np.linspace(low, high, 41)
+        values = imbalance(grid)
+        falls = np.nonzero((values[:-1] >= 0) & (values[1:] < 0))[0]
+        if len(falls) == 0:
+            return float(grid[np.argmin(np.abs(values))])
+        low, high = float(grid[falls[0]]), float(grid[falls[0] + 1])
+    return (low + high) / 2
+
+
+def _tooth_pairs(target_mm: float, ratio: float, module: float, tolerance: float, min_teeth: int,
+                 max_teeth: int) -> Iterator[tuple[int, int]]:
+    """Teeth whose sum puts the standard centre distance within reach of the target
+    by shift (x1 + x2 within SHIFT_SUM_RANGE) and whose ratio is within tolerance."""
+    zsum_low = 2 * target_mm / module - 2 * SHIFT_SUM_RANGE[1] - 2
+    zsum_high = 2 * target_mm / module - 2 * SHIFT_SUM_RANGE[0] + 2
+    for z1 in range(min_teeth, max_teeth + 1):
+        for z2 in {math.floor(z1 * ratio), math.ceil(z1 * ratio)}:
+            if z2 >= min_teeth and z2 <= MAX_TEETH and zsum_low <= z1 + z2 <= zsum_high \
+                    and abs(z2 / z1 - ratio) <= tolerance * ratio:
+                yield z1, z2
+
+
+def _acceptable(d: PairDesign, allow_undercut: bool) -> bool:
+    codes = {f.code for f in d.findings if f.level >= Level.WARNING}
+    if any(f.level is Level.ERROR for f in d.findings) or "interference" in codes:
+        return False
+    if "undercut" in codes and not allow_undercut:
+        return False
+    return d.contact_ratio >= CONTACT_RATIO_WARN
+
+
+def _builds(d: PairDesign) -> bool:
+    try:
+        for w in d.wheels:
+            wheel_profile(d, w)
+    except GearError:
+        return False
+    return True
+
+
+def design_for(centre_distance: float, ratio: float, pressure_angle: float = 20.0,
+               modules: Iterable[float] | None = None, ratio_tolerance: float = 0.01,
+               min_teeth: int = 8, max_teeth: int = 200, max_candidates: int = 10,
+               allow_undercut: bool = False) -> list[Candidate]:
+    """Candidate pairs at ``centre_distance`` (mm) for ``ratio`` (gear over pinion teeth),
+    best first (the ranking is in the module docstring). ``modules`` defaults to the
+    ISO 54 series (first and second choice); ``ratio_tolerance`` is relative.
+    GearInputError names a request that cannot be met, and says why."""
+    if not centre_distance > 0 or not math.isfinite(centre_distance):
+        raise GearInputError("centre_distance", centre_distance, "a distance above 0 mm")
+    if not ratio >= 1 or not math.isfinite(ratio):
+        raise GearInputError("ratio", ratio, "1 or more (gear teeth over pinion teeth)")
+    alpha = math.radians(pressure_angle)
+    series = {m: 1 for m in ISO54_FIRST} | {m: 2 for m in ISO54_SECOND}
+    chosen = sorted(series) if modules is None else sorted({float(m) for m in modules})
+    found: list[Candidate] = []
+    for module in chosen:
+        for z1, z2 in _tooth_pairs(centre_distance, ratio, module, ratio_tolerance, min_teeth, max_teeth):
+            shift_sum = shift_sum_for(centre_distance, module, z1, z2, alpha)
+            if not SHIFT_SUM_RANGE[0] <= shift_sum <= SHIFT_SUM_RANGE[1]:
+                continue
+            x1 = balanced_split(shift_sum, module, z1, z2, alpha, centre_distance)
+            try:
+                d = design_pair(Module=module, PressureAngle=pressure_angle, PinionTeeth=z1, GearTeeth=z2,
+                                PinionProfileShift=x1, GearProfileShift=shift_sum - x1)
+            except GearInputError:
+                continue
+            if _acceptable(d, allow_undercut):
+                found.append(Candidate(module, z1, z2, x1, shift_sum - x1, d.centre_distance, z2 / z1,
+                                       d.contact_ratio, d.status, series.get(module, 0),
+                                       abs(z2 / z1 - ratio) / ratio, d.pinion_specific_sliding,
+                                       d.gear_specific_sliding, d))
+    found.sort(key=Candidate.rank)
+    best = [c for c in _first_that_build(found, max_candidates)]
+    if not best:
+        raise GearInputError("centre_distance", centre_distance,
+                             f"a distance some pair of ratio {ratio:g} +- {ratio_tolerance:.0%} reaches "
+                             f"with modules {chosen[0]:g}-{chosen[-1]:g} mm and {min_teeth}-{max_teeth} "
+                             "pinion teeth", "no pair meets it without interference, undercut or a "
+                                             "contact ratio under 1.2")
+    return best
+
+
+def _first_that_build(candidates: list[Candidate], count: int) -> Iterator[Candidate]:
+    kept = 0
+    for c in candidates:
+        if kept == count:
+            return
+        if _builds(c.design):
+            kept += 1
+            yield c
