@@ -23,8 +23,11 @@ import FreeCAD as App
 
 import gearwb
 from gearwb.app.quantities import plain
+from gearwb.core.checks import mesh_findings
 from gearwb.core.errors import GearError
+from gearwb.core.findings import status_of
 from gearwb.core.input_schema import INPUTS, MAX_TEETH
+from gearwb.core.mesh_kinematics import LIVE_STEPS, mesh_check_curves
 from gearwb.core.profile import wheel_profile
 
 SAVE_EVERY = 100
@@ -112,8 +115,7 @@ class Soak:
             self.slowest = (took, current)
         try:
             d = gearwb.design_pair(**current)
-            for w in d.wheels:
-                wheel_profile(d, w)
+            profiles = [wheel_profile(d, w) for w in d.wheels]
         except GearError as e:
             self.counts["refused"] += 1
             self.counts["error: " + ("input" if isinstance(e, gearwb.GearInputError) else "geometry")] += 1
@@ -128,17 +130,20 @@ class Soak:
             self.fail(n, f"the core raised {type(e).__name__}: {e}", current)
             return
         self.counts["built"] += 1
-        for f in d.findings:
+        # what the pair must say: the design's findings and the live mesh check's
+        findings = d.findings + mesh_findings(mesh_check_curves(d, *profiles, steps=LIVE_STEPS))
+        for f in findings:
             if f.level >= gearwb.Level.WARNING:
                 self.counts[f"{f.level.label}: {f.code}"] += 1
-        if d.status != "OK":
+        status = status_of(findings)
+        if status != "OK":
             self.counts["flagged"] += 1
         if not all(o.State == ["Up-to-date"] for o in doc.Objects):
             self.fail(n, f"states {[(o.Name, o.State) for o in doc.Objects]}", current)
             return
-        if pair.Status != d.status or abs(pair.CentreDistance.Value - d.centre_distance) > 1e-9:
+        if pair.Status != status or abs(pair.CentreDistance.Value - d.centre_distance) > 1e-9:
             self.fail(n, f"results {pair.Status}/{pair.CentreDistance} against the core's "
-                         f"{d.status}/{d.centre_distance}", current)
+                         f"{status}/{d.centre_distance}", current)
         gear_centre = pair.GearSketch.Placement.Base
         if abs(gear_centre.x - d.centre_distance) > 1e-9 or abs(gear_centre.y) > 1e-9:
             self.fail(n, f"gear placed at {gear_centre}, not ({d.centre_distance}, 0)", current)

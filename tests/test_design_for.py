@@ -121,3 +121,37 @@ def test_a_target_no_pair_reaches_says_why():
         design_for(75, 0.5)
     with pytest.raises(GearInputError, match="centre_distance"):
         design_for(-3, 2)
+
+
+@pytest.mark.parametrize("split", ["BalancedSliding", "Pinion", "Equal"])
+@pytest.mark.parametrize("target", [60.5, 59.5, 61.2])
+def test_target_centre_distance_solves_the_shifts(target, split):
+    d = design_pair(TargetCentreDistance=target, ShiftSplit=split)
+    x1, x2 = d.pinion.shift, d.gear.shift
+    assert working_centre_distance(2, 20, 40, x1, x2, math.radians(20))[0] == pytest.approx(target, abs=1e-9)
+    assert d.centre_distance == pytest.approx(target, abs=1e-9)
+    if split == "Pinion":
+        assert x2 == 0
+    elif split == "Equal":
+        assert x1 == pytest.approx(x2, abs=1e-15)
+    else:
+        assert abs(d.pinion_specific_sliding) == pytest.approx(abs(d.gear_specific_sliding), abs=1e-5)
+
+
+def test_target_with_backlash_by_centre_distance_lands_exactly():
+    d = design_pair(TargetCentreDistance=61.0, BacklashBy="CentreDistance", BacklashSource="Custom",
+                    CustomBacklash=0.2)
+    assert d.centre_distance == pytest.approx(61.0, abs=1e-9) and d.backlash == 0.2
+
+
+def test_a_target_the_teeth_cannot_reach_names_the_limit_and_the_nearest_distance():
+    d = design_pair(TargetCentreDistance=80)
+    errors = [f for f in d.findings if f.code == "target-distance"]
+    assert len(errors) == 1 and "would come to a point" in errors[0].message
+    near = d.nearest_centre_distance
+    assert 60 < near < 80 and f"{near:.4f} mm" in errors[0].message
+    # the nearest distance really is the edge: it builds, a little beyond it does not
+    assert not design_pair(TargetCentreDistance=near).shift_limit
+    assert design_pair(TargetCentreDistance=near + 0.01).shift_limit
+    with pytest.raises(GearInputError, match="TargetCentreDistance = 56.0 is invalid.*above 56.3816 mm"):
+        design_pair(TargetCentreDistance=56.0)

@@ -350,3 +350,26 @@ def test_findings_reach_the_report_view_once_per_change(tmp_path):
     lines = [line for line in (out.stdout + out.stderr).splitlines() if "backlash-range" in line]
     assert len(lines) == 2, out.stdout + out.stderr
     assert "0.0800-0.1300 mm" in lines[0] and "0.1000-0.1500 mm" in lines[1]
+
+
+def test_target_centre_distance_through_an_expression_and_a_reopen(doc, tmp_path):
+    sheet = doc.addObject("Spreadsheet::Sheet", "Sheet")
+    sheet.set("A1", "61.5 mm")
+    sheet.setAlias("A1", "shafts")
+    pair = gearwb.make_spur_gear_pair(doc)
+    pair.setExpression("TargetCentreDistance", "Sheet.shafts")
+    doc.recompute()
+    assert pair.CentreDistance.Value == pytest.approx(61.5, abs=1e-9) and all_up_to_date(doc)
+    assert (centre_of(pair.GearSolid) - App.Vector(61.5, 0, 5)).Length < POSITION_TOL
+    assert "ReadOnly" in pair.getEditorMode("PinionProfileShift")
+    assert pair.PinionProfileShift + pair.GearProfileShift > 0
+    assert pair.PinionSolid.Shape.common(pair.GearSolid.Shape).Volume < 1e-9
+    again = reopen(App, doc, tmp_path / "target.FCStd")
+    try:
+        p, s = again.getObject("SpurGearPair"), again.getObject("Sheet")
+        assert p.TargetCentreDistance.Value == 61.5 and p.ShiftSplit == "BalancedSliding"
+        s.set("A1", "62 mm")
+        again.recompute()
+        assert p.CentreDistance.Value == pytest.approx(62.0, abs=1e-9) and all_up_to_date(again)
+    finally:
+        App.closeDocument(again.Name)

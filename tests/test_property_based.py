@@ -12,7 +12,11 @@ from hypothesis import strategies as st
 
 import gearwb
 from gearwb.app.quantities import plain
+from gearwb.core.checks import mesh_findings
 from gearwb.core.errors import GearError
+from gearwb.core.findings import status_of
+from gearwb.core.mesh_kinematics import LIVE_STEPS, mesh_check_curves
+from gearwb.core.profile import wheel_profile
 from gear_measure import max_radius, min_radius
 
 finite = dict(allow_nan=False, allow_infinity=False)
@@ -58,16 +62,15 @@ def test_random_inputs_build_or_fail_clearly(shared, inputs):
     stored = {n: plain(getattr(pair, n)) for n in values}
     try:
         d = gearwb.design_pair(**stored)
-        from gearwb.core.profile import wheel_profile
-
-        for w in d.wheels:
-            wheel_profile(d, w)
+        profiles = [wheel_profile(d, w) for w in d.wheels]
         buildable = True
     except GearError as e:
         buildable, why = False, str(e)
     if buildable:
         assert all(o.State == ["Up-to-date"] for o in doc.Objects), [(o.Name, o.State) for o in doc.Objects]
-        assert pair.Status == d.status
+        # the design's verdict and the live mesh check's (an overlap is an error)
+        mesh = mesh_check_curves(d, *profiles, steps=LIVE_STEPS)
+        assert pair.Status == status_of(d.findings + mesh_findings(mesh))
         w = d.pinion
         assert max_radius(pair.PinionSketch.Shape, w.tip_radius) == pytest.approx(w.tip_radius, abs=1e-6)
         assert min_radius(pair.PinionSketch.Shape) == pytest.approx(w.root_radius, abs=1e-6)

@@ -87,6 +87,7 @@ class SpurGearPair:
             raise  # FreeCAD marks the pair invalid and keeps the last geometry
         for name, value in result_values(d).items():
             setattr(obj, name, value)
+        _show_shifts(obj, d)
         placements = wheel_placements(obj.Placement, d)
         # FaceWidth alone changes only the solids: the outlines stay as they are.
         # Placements compare as their exact numbers (their text keeps six digits).
@@ -152,6 +153,15 @@ class SpurGearPair:
 
     __getstate__ = dumps
     __setstate__ = loads
+
+
+def _show_shifts(obj: Any, d: PairDesign) -> None:
+    """With a target distance the shifts are solved: shown, read-only; else the user's."""
+    solved = d.inputs.target_centre_distance_mm > 0
+    for name, wheel in (("PinionProfileShift", d.pinion), ("GearProfileShift", d.gear)):
+        if solved and getattr(obj, name) != wheel.shift:
+            setattr(obj, name, wheel.shift)
+        obj.setEditorMode(name, 1 if solved else 0)
 
 
 def unknown_property_findings(obj: Any) -> tuple[Finding, ...]:

@@ -19,16 +19,13 @@ import math
 from dataclasses import dataclass
 from typing import Any, Iterable, Iterator
 
-import numpy as np
-
 from .design import design_pair
 from .errors import GearError, GearInputError
 from .findings import Level
 from .input_schema import MAX_TEETH
-from .involute import inv
 from .model import PairDesign
 from .profile import wheel_profile
-from .sizes import specific_sliding_at_roots
+from .shift_solution import balanced_split, shift_sum_for
 from .verdicts import CONTACT_RATIO_WARN
 
 # ISO 54 (1996) modules, mm: first choice, then second choice
@@ -37,7 +34,6 @@ ISO54_FIRST = (0.1, 0.12, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.8, 1, 1.25, 1.5
 ISO54_SECOND = (0.11, 0.14, 0.18, 0.22, 0.28, 0.35, 0.45, 0.55, 0.7, 0.75, 0.9, 1.125, 1.375, 1.75,
                 2.25, 2.75, 3.5, 4.5, 5.5, 7, 9, 11, 14, 18, 22, 28, 36, 45)
 SHIFT_SUM_RANGE = (-1.0, 2.0)   # beyond this the teeth point or undercut long before
-SHIFT_RANGE = (-1.0, 1.5)       # per wheel, where the split looks
 
 
 @dataclass(frozen=True)
@@ -65,48 +61,6 @@ class Candidate:
     def rank(self) -> tuple[float, float, float, int]:
         return (round(self.ratio_error, 9), round(abs(self.pinion_shift + self.gear_shift), 6),
                 abs(abs(self.pinion_specific_sliding) - abs(self.gear_specific_sliding)), self.series)
-
-
-def shift_sum_for(centre_distance_mm: float, module_mm: float, z1: int, z2: int,
-                  pressure_angle_rad: float) -> float:
-    """x1 + x2 that puts the wheels at ``centre_distance_mm`` (no backlash in it):
-    cos a_w = a cos a / a_w, x1 + x2 = (inv a_w - inv a)(z1 + z2) / (2 tan a).
-    NaN where no working pressure angle reaches that distance."""
-    a = module_mm * (z1 + z2) / 2
-    c = a * math.cos(pressure_angle_rad) / centre_distance_mm
-    if not 0 < c < 1:
-        return math.nan
-    alpha_w = math.acos(c)
-    return (float(inv(alpha_w)) - float(inv(pressure_angle_rad))) * (z1 + z2) / (2 * math.tan(pressure_angle_rad))
-
-
-def balanced_split(shift_sum: float, module_mm: float, z1: int, z2: int, pressure_angle_rad: float,
-                   centre_distance_mm: float, addendum_factor: float = 1.0) -> float:
-    """x1 for equal magnitudes of specific sliding at the two roots (x2 = sum - x1).
-    More shift on the pinion lowers its root sliding and raises the gear's, so the
-    imbalance falls with x1: a grid brackets its zero, four finer grids close in
-    (to 1e-7), each one numpy evaluation. Where no balance lies inside the shift
-    range, the nearer end."""
-    alpha_w = math.acos(module_mm * (z1 + z2) / 2 * math.cos(pressure_angle_rad) / centre_distance_mm)
-    rb1, rb2 = (module_mm * z / 2 * math.cos(pressure_angle_rad) for z in (z1, z2))
-
-    def imbalance(x1: np.ndarray) -> np.ndarray:
-        ra1 = module_mm * (z1 / 2 + addendum_factor + x1)
-        ra2 = module_mm * (z2 / 2 + addendum_factor + shift_sum - x1)
-        pinion, gear = specific_sliding_at_roots(ra1, rb1, ra2, rb2, centre_distance_mm, alpha_w, z2 / z1)
-        return np.abs(pinion) - np.abs(gear)
-
-    low, high = max(SHIFT_RANGE[0], shift_sum - SHIFT_RANGE[1]), min(SHIFT_RANGE[1], shift_sum - SHIFT_RANGE[0])
-    if low >= high:
-        return shift_sum / 2
-    for _ in range(5):
-        grid = np.linspace(low, high, 41)
-        values = imbalance(grid)
-        falls = np.nonzero((values[:-1] >= 0) & (values[1:] < 0))[0]
-        if len(falls) == 0:
-            return float(grid[np.argmin(np.abs(values))])
-        low, high = float(grid[falls[0]]), float(grid[falls[0] + 1])
-    return (low + high) / 2
 
 
 def _tooth_pairs(target_mm: float, ratio: float, module: float, tolerance: float, min_teeth: int,

@@ -7,6 +7,7 @@ numbers that decided them.
 """
 from __future__ import annotations
 
+import math
 from typing import Callable, Iterable, Iterator
 
 from . import verdicts as v
@@ -91,6 +92,18 @@ def _backlash(d: PairDesign) -> Iterable[Finding]:
                                                     "follow the handbook)" if model else ""))
 
 
+def _target_distance(d: PairDesign) -> Iterable[Finding]:
+    target = d.inputs.target_centre_distance_mm
+    if target > 0 and d.shift_limit:
+        near = d.nearest_centre_distance
+        nearest = ("no distance between it and the standard one builds" if math.isnan(near)
+                   else f"the nearest distance that builds is {near:.4f} mm")
+        yield Finding(Level.ERROR, "target-distance",
+                      f"TargetCentreDistance {target:.4f} mm needs x1 + x2 = "
+                      f"{d.pinion.shift + d.gear.shift:.4f} ({d.inputs.shift_split.value}): "
+                      f"{d.shift_limit}; {nearest}")
+
+
 def _cutters(d: PairDesign) -> Iterable[Finding]:
     for w in d.wheels:
         if w.cutter:
@@ -148,8 +161,8 @@ def _tip_clearance(d: PairDesign) -> Iterable[Finding]:
 
 
 CHECKS: tuple[Callable[[PairDesign], Iterable[Finding]], ...] = (
-    _pressure_angle, _root_fillet, _min_teeth, _interference, _backlash, _cutters, _undercut,
-    _pointed, _contact_ratio, _tip_clearance,
+    _pressure_angle, _root_fillet, _target_distance, _min_teeth, _interference, _backlash, _cutters,
+    _undercut, _pointed, _contact_ratio, _tip_clearance,
 )
 
 

@@ -15,6 +15,7 @@ from .cutters import cutter_number
 from .errors import GearInputError
 from .inputs import BacklashBy, BacklashSource, GearPairInputs, max_root_fillet_factor
 from .model import PairDesign, WheelDesign
+from .shift_solution import nearest_reachable, shift_limit, shift_sum_for, split_shift_sum
 from .involute import inv
 from .interference import min_pinion_teeth, tip_limit_radius, undercut_limit_teeth
 
@@ -31,7 +32,7 @@ def design_pair(inputs: GearPairInputs | None = None, **properties: object) -> P
 
 def _compute(i: GearPairInputs) -> PairDesign:
     m, alpha = i.module_mm, i.pressure_angle_rad
-    z1, z2, x1, x2 = i.pinion_teeth, i.gear_teeth, i.pinion_shift, i.gear_shift
+    z1, z2 = i.pinion_teeth, i.gear_teeth
     a = float(sizes.standard_centre_distance(m, z1, z2))
     rec_low, rec_high, table = recommended_range(m, a, alpha)
     rec_low, rec_high = float(rec_low), float(rec_high)
@@ -40,6 +41,9 @@ def _compute(i: GearPairInputs) -> PairDesign:
     j = _applied_backlash(i, j_model, recommended)
 
     by_centre = i.backlash_by is BacklashBy.CENTRE_DISTANCE
+    x1, x2, limit, nearest = i.pinion_shift, i.gear_shift, "", math.nan
+    if i.target_centre_distance_mm > 0:
+        x1, x2, limit, nearest = _shifts_for_target(i, a, j if by_centre else 0.0)
     alpha_w = float(sizes.working_pressure_angle(m, z1, z2, x1, x2, alpha, j if by_centre else 0.0))
     if math.isnan(alpha_w):
         raise GearInputError("PinionProfileShift", x1,
@@ -70,8 +74,29 @@ def _compute(i: GearPairInputs) -> PairDesign:
         root_fillet_factor=min(i.root_fillet_factor,
                                max_root_fillet_factor(alpha, i.dedendum_factor)),
         pinion_specific_sliding=float(sliding[0]), gear_specific_sliding=float(sliding[1]),
+        shift_limit=limit, nearest_centre_distance=nearest,
         findings=(),
     )
+
+
+def _shifts_for_target(i: GearPairInputs, a: float, backlash_by_centre: float
+                       ) -> tuple[float, float, str, float]:
+    """(x1, x2, what stops them, nearest reachable distance) for TargetCentreDistance."""
+    m, alpha, z1, z2, k = i.module_mm, i.pressure_angle_rad, i.pinion_teeth, i.gear_teeth, i.addendum_factor
+
+    def shifts_at(distance: float) -> tuple[float, float, str]:
+        total = shift_sum_for(distance, m, z1, z2, alpha, backlash_by_centre)
+        x1, x2 = split_shift_sum(total, i.shift_split, m, z1, z2, alpha, distance, k)
+        return x1, x2, shift_limit(m, z1, z2, alpha, k, x1, x2)
+
+    closest = a * math.cos(alpha)
+    if i.target_centre_distance_mm <= closest * (1 + 1e-12):
+        raise GearInputError("TargetCentreDistance", i.target_centre_distance_mm,
+                             f"above {closest:.4f} mm (a cos alpha for these teeth and module) or 0 for off",
+                             "no working pressure angle puts the wheels that close")
+    x1, x2, limit = shifts_at(i.target_centre_distance_mm)
+    nearest = nearest_reachable(i.target_centre_distance_mm, a, shifts_at) if limit else math.nan
+    return x1, x2, limit, nearest
 
 
 def _shift_sum_floor(z1: int, z2: int, alpha: float) -> float:

@@ -23,6 +23,12 @@ class BacklashBy(str, enum.Enum):
     CENTRE_DISTANCE = "CentreDistance"
 
 
+class ShiftSplit(str, enum.Enum):
+    BALANCED_SLIDING = "BalancedSliding"   # equal specific sliding at the two roots
+    PINION = "Pinion"                      # all of it on the pinion
+    EQUAL = "Equal"
+
+
 class Kind(enum.Enum):
     REAL = "real"
     TEETH = "teeth"
@@ -36,6 +42,7 @@ MAX_TEETH = 2000
 MAX_FACTOR = 5.0
 MAX_SHIFT = 5.0
 MAX_FACE_WIDTH_MM = 10000.0
+MAX_CENTRE_DISTANCE_MM = 100000.0
 
 InputValue = Union[float, int, str, bool]
 # A bound that depends on other inputs (already validated), by field name.
@@ -131,6 +138,14 @@ INPUTS: tuple[InputSpec, ...] = (
               0.0, "Profile shift coefficient x1 of the pinion", low=-MAX_SHIFT, high=MAX_SHIFT),
     InputSpec("GearProfileShift", "gear_shift", _REAL, "App::PropertyFloat", "Profile shift",
               0.0, "Profile shift coefficient x2 of the gear", low=-MAX_SHIFT, high=MAX_SHIFT),
+    InputSpec("TargetCentreDistance", "target_centre_distance_mm", _REAL, "App::PropertyDistance",
+              "Profile shift", 0.0, "Centre distance the shifts are solved for (0: off; when set, "
+              "the shifts are solved, split by ShiftSplit, and shown read-only)", unit="mm",
+              low=0.0, high=MAX_CENTRE_DISTANCE_MM),
+    InputSpec("ShiftSplit", "shift_split", _CHOICE, "App::PropertyEnumeration", "Profile shift",
+              ShiftSplit.BALANCED_SLIDING.value, "How a solved shift sum is shared: BalancedSliding "
+              "(equal specific sliding at the roots), Pinion (all on the pinion) or Equal",
+              choices=tuple(e.value for e in ShiftSplit)),
     InputSpec("FaceWidth", "face_width_mm", _REAL, "App::PropertyDistance", "Solids", 10.0,
               "Face width of the solids", unit="mm", low=0.0, high=MAX_FACE_WIDTH_MM,
               low_open=True),

@@ -11,7 +11,7 @@ from typing import Any, Mapping
 
 from .errors import GearInputError
 from .input_schema import (BY_FIELD, BY_NAME, INPUTS, BacklashBy, BacklashSource, InputSpec,
-                           InputValue, Kind)
+                           InputValue, Kind, ShiftSplit)
 
 
 def _number(name: str) -> float:
@@ -34,6 +34,8 @@ class GearPairInputs:
     root_fillet_factor: float = _number("root_fillet_factor")
     pinion_shift: float = _number("pinion_shift")
     gear_shift: float = _number("gear_shift")
+    target_centre_distance_mm: float = _number("target_centre_distance_mm")
+    shift_split: ShiftSplit = ShiftSplit(BY_FIELD["shift_split"].default)
     face_width_mm: float = _number("face_width_mm")
     backlash_source: BacklashSource = BacklashSource(BY_FIELD["backlash_source"].default)
     custom_backlash_mm: float = _number("custom_backlash_mm")
@@ -107,7 +109,7 @@ def _teeth(spec: InputSpec, value: Any) -> int:
 
 
 _ENUMS: dict[str, type[enum.Enum]] = {"backlash_source": BacklashSource,
-                                      "backlash_by": BacklashBy}
+                                      "backlash_by": BacklashBy, "shift_split": ShiftSplit}
 
 
 def _choice(spec: InputSpec, value: Any) -> enum.Enum:

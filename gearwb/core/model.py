@@ -50,6 +50,8 @@ class PairDesign:
     root_fillet_factor: float       # as built: the input, or the full-round limit below it
     pinion_specific_sliding: float  # the largest (at the root), negative
     gear_specific_sliding: float
+    shift_limit: str                # with a target distance: what stops its shifts, or ""
+    nearest_centre_distance: float  # ... and the nearest distance nothing stops (NaN: none)
     findings: tuple[Finding, ...]
 
     @property

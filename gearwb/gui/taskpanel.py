@@ -11,12 +11,15 @@ from PySide import QtCore, QtGui
 
 from ..app.feature import read_inputs
 from ..app.preferences import saved_defaults
+from ..core.checks import mesh_findings
 from ..core.design import design_pair
 from ..core.errors import GearError
-from ..core.findings import Level
+from ..core.findings import Finding, Level
 from ..core.input_schema import BY_NAME, INPUTS, MAKE_SOLIDS, InputSpec, Kind, tooltip
 from ..core.inputs import GearPairInputs
+from ..core.mesh_kinematics import LIVE_STEPS, mesh_check_curves
 from ..core.model import PairDesign
+from ..core.profile import wheel_profile
 
 translate = App.Qt.translate
 LEVEL_COLOURS = {Level.INFO: "#333333", Level.WARNING: "#b36b00", Level.ERROR: "#c00000"}
@@ -152,8 +155,14 @@ class SpurGearPairTaskPanel:
             self.results.setText("")
             self.findings.setText(_coloured(Level.ERROR, str(e)))
             return
+        findings = d.findings
+        try:  # what the pair will say: the live mesh check too (about 10 ms)
+            mesh = mesh_check_curves(d, wheel_profile(d, d.pinion), wheel_profile(d, d.gear), LIVE_STEPS)
+            findings += mesh_findings(mesh)
+        except GearError as e:
+            findings += (Finding(Level.ERROR, "geometry", str(e)),)
         self.results.setText(_results_html(d))
-        self.findings.setText("<br>".join(_coloured(f.level, str(f)) for f in d.findings))
+        self.findings.setText("<br>".join(_coloured(f.level, str(f)) for f in findings))
 
     def accept(self) -> bool:
         values = self.values()
