@@ -36,7 +36,8 @@ def sliding_from_velocities(m, z1, z2, x1, x2, alpha, k=1.0):
     ra1, ra2 = r1 + (k + x1) * m, r2 + (k + x2) * m
     t1 = rb1 * np.array([math.cos(alpha_w), math.sin(alpha_w)])            # tangency on the pinion
     direction = np.array([math.sin(alpha_w), -math.cos(alpha_w)])          # along the line, towards T2
-    assert abs(np.cross(direction, np.array([a_w * rb1 / (rb1 + rb2), 0.0]) - t1)) < 1e-9  # via the pitch point
+    to_pitch = np.array([a_w * rb1 / (rb1 + rb2), 0.0]) - t1
+    assert abs(direction[0] * to_pitch[1] - direction[1] * to_pitch[0]) < 1e-9  # via the pitch point
     gear_centre = np.array([a_w, 0.0])
 
     def sliding_at(s):

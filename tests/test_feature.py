@@ -225,8 +225,8 @@ def test_save_close_reopen_same_inputs_results_geometry(doc, tmp_path):
         for n, v in props.items():
             got = q.getPropertyByName(n)
             got = plain(got)
-            # floats go through the file as text: equal to the last bit or next to it
-            assert got == (pytest.approx(v, rel=1e-15, abs=0) if isinstance(v, float) else v), n
+            # floats go through the file as text: FreeCAD 1.1 writes 16 significant digits
+            assert got == (pytest.approx(v, rel=1e-14, abs=0) if isinstance(v, float) else v), n
         assert q.PinionSketch.GearPair == q and q.GearSolid.Base == q.GearSketch
         q.touch()
         again.recompute()

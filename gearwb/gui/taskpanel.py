@@ -194,7 +194,9 @@ class SpurGearPairTaskPanel:
             Gui.ActiveDocument.resetEdit()
 
     def getStandardButtons(self) -> int:
-        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+        buttons = QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel
+        # PySide2 flags convert with int(); PySide6 (FreeCAD 1.1) enums carry .value
+        return int(getattr(buttons, "value", buttons))
 
 
 def _html(text: str) -> str:
