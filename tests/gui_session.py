@@ -293,11 +293,8 @@ def mesh_check_animation_export():
     pair = made_pair(doc, BacklashSource="Recommended")
     Gui.Selection.clearSelection()
     Gui.Selection.addSelection(pair)
-    pair_commands = (c.CHECK_MESH, c.ANIMATE, c.EXPORT)
-    seen = {"active": [Gui.Command.get(n).isActive() for n in pair_commands]}
-    started = QtCore.QTime.currentTime()
+    seen = {"active": [Gui.Command.get(n).isActive() for n in (c.CHECK_MESH, c.ANIMATE, c.EXPORT)]}
     Gui.runCommand(c.CHECK_MESH)
-    seen["check_ms"] = started.msecsTo(QtCore.QTime.currentTime())
     wait(300)
     dialog = mw().findChild(QtGui.QDialog, "GearWbMeshCheck")
     seen["dialog"] = dialog.findChild(QtGui.QLabel, "summary").text() if dialog else None

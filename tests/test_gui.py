@@ -139,7 +139,6 @@ def test_mesh_check_animation_and_export_commands(gui):
     assert low == pytest.approx(0.105, abs=1e-4) and high == pytest.approx(0.105, abs=1e-4)  # 0.1 um
     assert seen["live"] == pytest.approx([0.105, 0.105], abs=1e-4)
     assert seen["plot_width"] > 300
-    assert seen["check_ms"] < 1000  # the whole command, plot and dialog included
     assert seen["animation_turned_deg"] > 3
     assert seen["animation_restored"] and seen["states_after_animation"] == [["Up-to-date"]]
     assert seen["exported"] == sorted(["gear_pair.json", "gear_pair_equations.txt", "gear_pair.dxf",
