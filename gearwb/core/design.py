@@ -123,13 +123,15 @@ def _wheel(name: str, i: GearPairInputs, z: int, x: float, thinning: float,
     rb = float(sizes.base_radius(m, z, alpha))
     ra = float(sizes.tip_radius(m, z, i.addendum_factor, x))
     k = int(sizes.span_teeth(z, alpha))
+    psi = float(sizes.half_thickness_angle(m, z, x, alpha, thinning))
     return WheelDesign(
         name=name, teeth=z, shift=x, pitch_radius=r, base_radius=rb, tip_radius=ra,
         root_radius=float(sizes.root_radius(m, z, i.dedendum_factor, x)),
         working_pitch_radius=r * a_w / a,
         thinning=thinning,
         tooth_thickness=float(sizes.reference_tooth_thickness(m, x, alpha)) - thinning,
-        half_thickness_angle=float(sizes.half_thickness_angle(m, z, x, alpha, thinning)),
+        half_thickness_angle=psi,
+        base_point_angle=psi + float(inv(alpha)),
         tip_thickness=float(sizes.thickness_at(ra, m, z, x, alpha, thinning)),
         tip_limit_radius=float(tip_limit_radius(rb, a_w, alpha_w)),
         undercut_limit_teeth=float(undercut_limit_teeth(alpha, i.addendum_factor, x)),

@@ -50,15 +50,9 @@ class ToothShape:
         """Half the tooth's angular thickness at rho (the involute above the form
         circle, the fillet below); the root circle's angle below the root."""
         w = self.wheel
-        base_point = w.half_thickness_angle + math.tan(_alpha(w)) - _alpha(w)
-        on_involute = base_point - inv(np.arccos(np.clip(w.base_radius / np.maximum(rho, 1e-12), -1, 1)))
+        on_involute = w.base_point_angle - inv(np.arccos(np.clip(w.base_radius / np.maximum(rho, 1e-12), -1, 1)))
         on_fillet = np.interp(rho, self.fillet_rho, self.fillet_theta)
         return np.where(rho >= self.form_radius, on_involute, on_fillet)
-
-
-def _alpha(w: WheelDesign) -> float:
-    """The reference pressure angle, from the wheel's own radii."""
-    return math.acos(w.base_radius / w.pitch_radius)
 
 
 def tooth_shape(w: WheelDesign, profile: ToothProfile) -> ToothShape:

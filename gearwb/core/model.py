@@ -23,6 +23,7 @@ class WheelDesign:
     thinning: float                 # tooth thickness removed on the pitch circle, mm
     tooth_thickness: float          # on the reference pitch circle, after thinning
     half_thickness_angle: float     # half the angular tooth thickness at the pitch circle
+    base_point_angle: float         # polar angle where the upper flank's involute leaves the base circle
     tip_thickness: float
     tip_limit_radius: float         # eq. 7: tips beyond this interfere
     undercut_limit_teeth: float

@@ -75,7 +75,7 @@ class ToothProfile:
 def wheel_profile(d: PairDesign, w: WheelDesign) -> ToothProfile:
     """The outline of wheel ``w`` of pair ``d``; GearGeometryError if it cannot be built."""
     rack = rack_for(d, w)
-    base_point_angle = w.half_thickness_angle + float(inv(d.inputs.pressure_angle_rad))
+    base_point_angle = w.base_point_angle
     thinning_turn = w.thinning / (2 * w.pitch_radius)
     # the fillet is generated in the frame where the space it cuts is centred on +Y
     to_tooth_frame = rotation(-(math.pi / 2 - math.pi / w.teeth) - thinning_turn)
