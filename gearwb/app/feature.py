@@ -88,20 +88,20 @@ class SpurGearPair:
         for name, value in result_values(d).items():
             setattr(obj, name, value)
         _show_shifts(obj, d)
-        placements = wheel_placements(obj.Placement, d)
-        # FaceWidth alone changes only the solids: the outlines stay as they are.
-        # Placements compare as their exact numbers (their text keeps six digits).
-        key = (d.inputs.with_properties(FaceWidth=1.0), tuple(_numbers(p) for p in placements))
-        if key != getattr(self, "_built", None):
+        # FaceWidth alone changes only the solids, and a move only the placements:
+        # the outlines and the mesh check are remade only when their inputs change
+        outline = d.inputs.with_properties(FaceWidth=1.0)
+        if outline != getattr(self, "_outline", None):
             try:
                 profiles = [wheel_profile(d, w) for w in d.wheels]
             except GearError as e:
                 self._flag(obj, d.findings + (Finding(Level.ERROR, "geometry", str(e)),))
                 raise
-            self._write_sketches(obj, d, profiles, placements)
+            self._write_sketches(obj, d, profiles)
             # the mesh check on the same curves, a few milliseconds: never stale
             self._mesh = mesh_check_curves(d, *profiles, steps=LIVE_STEPS)
-            self._built = key
+            self._outline = outline
+        self._place_sketches(obj, wheel_placements(obj.Placement, d))
         for name, value in mesh_result_values(self._mesh).items():
             setattr(obj, name, value)
         self._flag(obj, d.findings + mesh_findings(self._mesh) + unknown_property_findings(obj))
@@ -109,12 +109,18 @@ class SpurGearPair:
         obj.Shape = _working_pitch_circles(d)
         obj.Placement = keep
 
-    def _write_sketches(self, obj: Any, d: PairDesign, profiles: list[ToothProfile],
-                        placements: tuple[Any, Any]) -> None:
-        for w, wheel, profile, place in zip(WHEELS, d.wheels, profiles, placements):
+    def _write_sketches(self, obj: Any, d: PairDesign, profiles: list[ToothProfile]) -> None:
+        for w, wheel, profile in zip(WHEELS, d.wheels, profiles):
             sketch = getattr(obj, f"{w}Sketch")
             if sketch is not None:  # children are made outside a recompute (attach_children)
                 write_wheel_sketch(sketch, d, wheel, profile)
+
+    def _place_sketches(self, obj: Any, placements: tuple[Any, Any]) -> None:
+        """Move the sketches where a placement changed; compared as exact numbers
+        (a placement's text keeps six digits: 10,000.04 mm read as 10,000)."""
+        for w, place in zip(WHEELS, placements):
+            sketch = getattr(obj, f"{w}Sketch")
+            if sketch is not None and _numbers(sketch.Placement) != _numbers(place):
                 sketch.Placement = place
 
     def _flag(self, obj: Any, findings: tuple[Finding, ...]) -> None:

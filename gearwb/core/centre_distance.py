@@ -56,7 +56,7 @@ class Candidate:
 
     def inputs(self) -> dict[str, Any]:
         """The property values for ``make_spur_gear_pair``."""
-        return {**self.design.inputs.as_properties()}
+        return self.design.inputs.as_properties()
 
     def rank(self) -> tuple[float, float, float, int]:
         return (round(self.ratio_error, 9), round(abs(self.pinion_shift + self.gear_shift), 6),
