@@ -9,7 +9,7 @@ import pytest
 
 from gearwb import GearGeometryError, design_pair
 from gearwb.core.curves import Arc, BSpline, rotation
-from gearwb.core.profile import FIT_TOLERANCE_MM, wheel_profile
+from gearwb.core.profile import INVOLUTE_TOLERANCE_MM, wheel_profile
 
 
 def outline(**inputs):
@@ -68,7 +68,7 @@ def test_full_round_rack_leaves_no_root_arc():
 def test_fit_tolerance_reported_by_the_fit():
     for z in (6, 20, 400):
         _, _, p = outline(PinionTeeth=z, GearProfileShift=0.5)
-        assert p.involute_fit.max_deviation_mm <= FIT_TOLERANCE_MM
+        assert p.involute_fit.max_deviation_mm <= INVOLUTE_TOLERANCE_MM
 
 
 def test_pointed_teeth_cannot_be_built():

@@ -204,3 +204,54 @@ def test_undercut_wheel_builds_and_shows_the_undercut(doc):
     assert "undercut" not in [f.code for f in d.findings]
     r = d.pinion.base_radius + 0.02
     assert thickness_at(sk.Shape, r) > involute_thickness(d, r)
+
+
+def distance_to_generated_fillet(p, root_angle, r, v_c, rho, reach):
+    """How far ``p`` lies from the curve a rack's tip fillet (radius rho, centre
+    v_c above the rolling line) cuts into a wheel of pitch radius r: that curve
+    is the offset by rho of the trochoid the fillet centre traces as the rack
+    rolls, C(phi) = R(-phi) (-r phi, r + v_c) turned so that C(0), the centre
+    nearest the wheel's, lies on the ray of the fillet's root point."""
+    def centre(phi):
+        c, s = math.cos(root_angle - math.pi / 2 - phi), math.sin(root_angle - math.pi / 2 - phi)
+        x, y = -r * phi, r + v_c
+        return App.Vector(c * x - s * y, s * x + c * y, 0)
+
+    def slope(phi, h=1e-7):  # d/dphi |C - P|^2 / 2
+        return (centre(phi) - p).dot((centre(phi + h) - centre(phi - h)) / (2 * h))
+
+    grid = [reach / r * (k / 400 - 1) for k in range(801)]
+    phi = min(grid, key=lambda f: (centre(f) - p).Length)
+    step = grid[1] - grid[0]
+    lo, hi = phi - step, phi + step
+    for _ in range(60):  # bisection on the slope: the nearest centre is where it changes sign
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if slope(mid) < 0 else (lo, mid)
+    return (centre((lo + hi) / 2) - p).Length - rho
+
+
+@pytest.mark.parametrize("inputs", [{}, {"PinionTeeth": 8}, {"PinionProfileShift": 0.5},
+                                    {"PinionTeeth": 40, "PinionProfileShift": -0.3, "GearTeeth": 80},
+                                    {"PressureAngle": 25, "Module": 5, "RootFilletFactor": 0.2},
+                                    {"PinionTeeth": 12, "DedendumFactor": 1.4, "RootFilletFactor": 0.3}])
+def test_root_fillet_is_generated_by_the_basic_rack_within_10nm(doc, inputs):
+    """Measured on the sketch's own fillet edges (the first tooth's two and the
+    last's) against the basic rack (ISO 53) that cuts them: its tip fillet's
+    centre sits (x - h_f* + rho*) m above the rolling line (the rack's tip line
+    at the dedendum below its datum line, that line x m outside the pitch circle)."""
+    d, sk = sketch_of(doc, **inputs)
+    w, m = d.pinion, d.inputs.module_mm
+    rho = d.root_fillet_factor * m
+    v_c = (w.shift - d.inputs.dedendum_factor + d.root_fillet_factor) * m
+    form = wheel_profile(d, w).form_radius
+    fillets = [e for e in sk.Shape.Edges if "BSpline" in type(e.Curve).__name__
+               and max(polar(p)[0] for p in e.discretize(20)) < form + 1e-9]
+    assert len(fillets) == 2 * w.teeth
+    worst = 0.0
+    for edge in fillets[:2] + fillets[-2:]:
+        root = min((v.Point for v in edge.Vertexes), key=lambda v: v.Length)
+        assert root.Length == pytest.approx(w.pitch_radius + v_c - rho, abs=SIZE_TOL)
+        root_angle = polar(root)[1]
+        for p in edge.discretize(80):
+            worst = max(worst, abs(distance_to_generated_fillet(p, root_angle, w.pitch_radius, v_c, rho, 5 * m)))
+    assert worst < INVOLUTE_TOL, worst

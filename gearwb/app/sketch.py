@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import Any, Iterable
 
+import math
+
 import FreeCAD as App
 import Part
 import Sketcher
@@ -26,6 +28,21 @@ def part_geometry(segment: Segment) -> Any:
     return curve
 
 
+def wheel_geometry(profile: ToothProfile) -> list[Any]:
+    """The whole outline as Part geometry: the first tooth built, the others its
+    copies turned about Z (a copy and a turn cost an eighth of building one)."""
+    tooth = [part_geometry(s) for s in profile.segments]
+    out = []
+    for k in range(profile.teeth):
+        turn = App.Matrix()
+        turn.rotateZ(2 * math.pi * k / profile.teeth)
+        for g in tooth:
+            copy = g.copy()
+            copy.transform(turn)
+            out.append(copy)
+    return out
+
+
 def construction_circles(w: WheelDesign) -> list[Any]:
     """Pitch, base, tip and root circles, in that order."""
     return [Part.Circle(App.Vector(), _Z, r)
@@ -39,7 +56,7 @@ def write_wheel_sketch(sketch: Any, d: PairDesign, w: WheelDesign,
     generated, so the solver need not (and the user cannot) move it, and the
     sketch recomputes in milliseconds instead of seconds."""
     profile = profile or wheel_profile(d, w)
-    outline = [part_geometry(s) for s in profile.wheel()]
+    outline = wheel_geometry(profile)
     sketch.deleteAllGeometry()
     sketch.addGeometry(outline, False)
     sketch.addGeometry(construction_circles(w), True)

@@ -93,7 +93,7 @@ CurveJet = Callable[[Array], tuple[Array, Array, Array]]
 @dataclass(frozen=True)
 class Fit:
     spline: BSpline
-    max_deviation_mm: float   # sampled, at equal parameters: bounds the distance to the curve
+    max_deviation_mm: float   # the sampled bound on the distance to the curve (see distance_bound)
     segments: int
 
 
@@ -103,20 +103,44 @@ def fit_quintic_hermite(jet: CurveJet, t0: float, t1: float, tolerance_mm: float
 
     Each segment matches the curve's point, first and second derivative at both
     ends (so the spline is C2 and the error falls as h^6 with segment length h).
-    The segment count doubles until the deviation, sampled at equal parameter
-    values on every segment, is below ``tolerance_mm``; the distance from the
-    spline to the curve is no larger than that parametric deviation.
+    A segment whose distance bound (``distance_bound``, sampled at
+    ``samples_per_segment`` parameters) exceeds ``tolerance_mm`` is halved, so
+    segments are short only where the curve needs them.
     """
-    n = 1
-    while True:
-        knots = np.linspace(t0, t1, n + 1)
-        spline = _hermite_spline(jet, knots)
-        s = (np.arange(samples_per_segment) + 0.5) / samples_per_segment
-        t = (knots[:-1, None] + np.diff(knots)[:, None] * s).ravel()
-        deviation = float(np.max(np.linalg.norm(spline.evaluate(t) - jet(t)[0], axis=1)))
-        if deviation <= tolerance_mm or n >= max_segments:
-            return Fit(spline, deviation, n)
-        n *= 2
+    done: list[tuple[float, float, float]] = []
+    todo = [(t0, t1)]
+    while todo:
+        a, b = todo.pop()
+        bound = distance_bound(jet, a, b, samples_per_segment)
+        if bound <= tolerance_mm or len(done) + len(todo) + 1 >= max_segments:
+            done.append((a, b, bound))
+        else:
+            todo += [((a + b) / 2, b), (a, (a + b) / 2)]
+    done.sort()
+    knots = np.array([a for a, _, _ in done] + [t1])
+    return Fit(_hermite_spline(jet, knots), max(bound for _, _, bound in done), len(done))
+
+
+def distance_bound(jet: CurveJet, a: float, b: float, samples: int) -> float:
+    """Largest distance from the Hermite segment over [a, b] to the curve, sampled.
+
+    At each sample the segment point S(t) misses the curve point C(t) by
+    e = S - C; split along the curve's unit tangent T and normal N, the distance
+    from S to the curve is |e.N| + kappa (e.T)^2 / 2 + O(kappa^2 |e|^3), kappa
+    the curvature: the bound used. |e|, always a bound itself, caps it where the
+    curvature is large (the involute at its base circle), and the remainder is
+    below 1e-15 mm for the micrometre deviations where the cap does not apply.
+    """
+    s = (np.arange(samples) + 0.5) / samples
+    t = a + (b - a) * s
+    f, d1, d2 = jet(t)
+    e = _hermite_spline(jet, np.array([a, b])).evaluate(t) - f
+    speed = np.linalg.norm(d1, axis=1)
+    tangent = d1 / speed[:, None]
+    along = np.abs(np.sum(e * tangent, axis=1))
+    across = np.abs(e[:, 0] * tangent[:, 1] - e[:, 1] * tangent[:, 0])
+    curvature = np.abs(d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]) / speed**3
+    return float(np.max(np.minimum(np.linalg.norm(e, axis=1), across + curvature * along**2 / 2)))
 
 
 def _hermite_spline(jet: CurveJet, knots: Array) -> BSpline:

@@ -34,7 +34,7 @@ LIVE_STEPS = 24              # on every recompute: 6-8 ms
 FINE_STEPS = 240             # the Check mesh command: about 80 ms
 FILLET_TABLE = 2001          # samples of the gear's fillet, polar angle against radius
 CONTACT_TOL_MM = 1e-4        # a tooth pair this close (on the working pitch circle) touches
-OVERLAP_TOL_MM = 1e-6        # deeper than this is an overlap: the flanks are fitted within 1 nm
+OVERLAP_TOL_MM = 1e-6        # deeper than this is an overlap: the involutes are fitted within 0.1 nm
 
 
 @dataclass(frozen=True)

@@ -2,21 +2,23 @@
 basic rack's tip fillet cuts, tip and root arcs. Plain numpy, no FreeCAD.
 
 Frame: wheel centre at the origin, one tooth centred on +X. One tooth is
-computed once; the others are its rotations (done on the curve data).
+computed; the others are its rotations.
 
-How the 10 nm bound on the involute is met: each flank is a degree-5 B-spline
-made of quintic Hermite segments in the roll angle t (point, first and second
-derivative exact at every knot), with the segment count doubled until the
-deviation sampled at 24 parameters per segment is under FIT_TOLERANCE_MM
-(1 nm). The error of such a segment falls as h^6, so sampling between the
-knots sees it; the tests sample the built FreeCAD curves again, independently.
+How the outline stays exact: the involute and the fillet are each a degree-5
+B-spline made of quintic Hermite segments in its own parameter (point, first
+and second derivative exact at every knot); a segment is halved until its
+distance from the curve, bounded geometrically from 24 samples (``curves.
+distance_bound``), is under the curve's tolerance. The error of such a segment
+falls as h^6, so sampling between the knots sees it; the tests measure the
+built FreeCAD edges against the exact curves again, independently.
+The involute is held to 0.1 nm: it is what the shop measures (thickness, span,
+pins) and what the mesh check finds overlaps on, and it needs only one to three
+segments. The fillet, which takes most of the segments, is held to 10 nm.
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Iterator
-
 import numpy as np
 
 from .curves import MIRROR_X, Arc, BSpline, CurveJet, Fit, Segment, fit_quintic_hermite, rotation
@@ -24,7 +26,8 @@ from .model import PairDesign, WheelDesign
 from .errors import GearGeometryError
 from .involute import inv
 
-FIT_TOLERANCE_MM = 1e-6
+INVOLUTE_TOLERANCE_MM = 1e-7   # as a distance from the exact curve
+FILLET_TOLERANCE_MM = 1e-5
 _J = np.array([[0.0, -1.0], [1.0, 0.0]])  # a quarter turn
 
 
@@ -64,13 +67,6 @@ class ToothProfile:
     form_radius: float             # where the involute starts (mm)
     undercut: bool                 # the fillet cuts into the involute
 
-    def wheel(self) -> Iterator[Segment]:
-        """Every segment of the wheel, tooth after tooth, counter-clockwise."""
-        for k in range(self.teeth):
-            turn = rotation(2 * math.pi * k / self.teeth)
-            for seg in self.segments:
-                yield seg.transformed(turn)
-
 
 def wheel_profile(d: PairDesign, w: WheelDesign) -> ToothProfile:
     """The outline of wheel ``w`` of pair ``d``; GearGeometryError if it cannot be built."""
@@ -99,8 +95,8 @@ def wheel_profile(d: PairDesign, w: WheelDesign) -> ToothProfile:
 
     t_form = _roll_angle(form_radius, w.base_radius)
     t_tip = _roll_angle(w.tip_radius, w.base_radius)
-    inv_fit = fit_quintic_hermite(involute, t_form, t_tip, FIT_TOLERANCE_MM)
-    fil_fit = fit_quintic_hermite(fillet, beta_root, beta_flank, FIT_TOLERANCE_MM)
+    inv_fit = fit_quintic_hermite(involute, t_form, t_tip, INVOLUTE_TOLERANCE_MM)
+    fil_fit = fit_quintic_hermite(fillet, beta_root, beta_flank, FILLET_TOLERANCE_MM)
     upper_involute = _pin_start(inv_fit.spline, form_point).reversed()  # tip -> form
     upper_fillet = _pin_start(fil_fit.spline.reversed(), form_point)   # form -> root
     _check_fillet_in_tooth(upper_fillet, w)
