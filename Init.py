@@ -4,18 +4,18 @@ import FreeCAD
 
 
 class GearWbRevival:
-    """A file saved where gearwb was not installed holds its pairs with a null
-    proxy (FreeCAD could not restore it, and saved what it had); the pairs still
-    say GearWbType. When such a document becomes active, give them their proxy
-    (and view provider) back. FreeCAD exec's this file: import inside methods."""
+    """A file saved where gearwb was not installed holds its pairs and wheel solids
+    with a null proxy (FreeCAD could not restore it, and saved what it had); they
+    still say GearWbType. When such a document becomes active, give them their
+    proxy (and view provider) back. FreeCAD exec's this file: import inside methods."""
 
     def slotActivateDocument(self, doc):
         lost = [o for o in doc.Objects
-                if getattr(o, "GearWbType", None) == "SpurGearPair" and o.Proxy is None]
+                if getattr(o, "GearWbType", None) in ("SpurGearPair", "WheelSolid") and o.Proxy is None]
         if lost:
-            from gearwb import revive_pairs
+            from gearwb import revive
 
-            revive_pairs(lost)
+            revive(lost)
 
 
 FreeCAD.addDocumentObserver(GearWbRevival())

@@ -25,7 +25,7 @@ __version__ = "0.2.0"
 __all__ = [
     "BacklashBy", "Candidate", "design_for", "BacklashSource", "Finding", "GearError", "GearExportError",
     "GearGeometryError", "GearInputError", "GearPairInputs", "Level", "MeshCheck", "PairDesign",
-    "WheelDesign", "check_mesh", "design_pair", "make_spur_gear_pair", "revive_pairs",
+    "WheelDesign", "check_mesh", "design_pair", "make_spur_gear_pair", "revive",
 ]
 
 
@@ -51,18 +51,28 @@ def check_mesh(pair: Any, steps: int = FINE_STEPS, cycle_pitches: float = 1.0) -
     return check(pair, steps, cycle_pitches)
 
 
-def revive_pairs(pairs: list[Any]) -> None:
-    """Give pairs whose proxy was saved as null (the file was saved where gearwb
-    was not installed) their proxy again, and in the GUI their view provider."""
+def revive(objects: list[Any]) -> None:
+    """Give gearwb objects whose proxy was saved as null (the file was saved where
+    gearwb was not installed) their proxy again, and in the GUI their view provider:
+    pairs (which then rebuild everything on the next recompute) and wheel solids."""
     import FreeCAD as App
 
-    from .app.feature import revive
+    from .app.feature import is_gear_pair, revive as revive_pair
+    from .app.wheel_solid import revive_solid
 
-    for pair in pairs:
-        revive(pair)
-        if App.GuiUp and pair.ViewObject is not None and pair.ViewObject.Proxy is None:
-            from .gui.viewprovider import ViewProviderSpurGearPair
+    for obj in objects:
+        gui = App.GuiUp and obj.ViewObject is not None and obj.ViewObject.Proxy is None
+        if is_gear_pair(obj):
+            revive_pair(obj)
+            if gui:
+                from .gui.viewprovider import ViewProviderSpurGearPair
 
-            ViewProviderSpurGearPair(pair.ViewObject)
-        App.Console.PrintMessage(f"{pair.Label}: gearwb took the pair up again "
-                                 "(the file was saved without gearwb); recompute to rebuild it\n")
+                ViewProviderSpurGearPair(obj.ViewObject)
+            App.Console.PrintMessage(f"{obj.Label}: gearwb took the pair up again "
+                                     "(the file was saved without gearwb); recompute to rebuild it\n")
+        else:
+            revive_solid(obj)
+            if gui:
+                from .gui.child_views import ViewProviderWheelSolid
+
+                ViewProviderWheelSolid(obj.ViewObject)

@@ -421,6 +421,9 @@ def delete_pair():
     doc = new_document("Delete")
     pair = made_pair(doc)
     names = [o.Name for o in doc.Objects]
+    solids = (pair.PinionSolid, pair.GearSolid)
+    tree = {s.Name: [c.Name for c in s.ViewObject.claimChildren()] for s in solids}
+    solid_icons = [s.ViewObject.Proxy.getIcon() for s in solids]
     Gui.Selection.clearSelection()
     Gui.Selection.addSelection(pair)
     asked = []
@@ -429,7 +432,7 @@ def delete_pair():
     wait(300)
     timer.stop()
     seen = {"before": names, "after": [o.Name for o in doc.Objects], "asked": asked,
-            "undo_names": list(doc.UndoNames)}
+            "undo_names": list(doc.UndoNames), "tree": tree, "solid_icons": solid_icons}
     Gui.runCommand("Std_Undo")
     wait(300)
     seen["after_undo"] = sorted(o.Name for o in doc.Objects)

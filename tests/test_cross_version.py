@@ -47,10 +47,11 @@ def test_020_document_opens_recomputes_and_agrees(App, tmp_path):
             assert solid.Shape.Volume == pytest.approx(volume, rel=1e-7)
         for solid, centre in zip((pair.PinionSolid, pair.GearSolid), measured["centres"]):
             assert (solid.Shape.Solids[0].CenterOfMass - App.Vector(*centre)).Length < 1e-6
-        # the fillets are fitted to 10 nm now (1 nm when the fixture was saved): each of
-        # the 2 z fillet lengths may move by a nanometre
-        for sketch, length in zip((pair.PinionSketch, pair.GearSketch), measured["sketch_lengths"]):
-            assert sketch.Shape.Length == pytest.approx(length, rel=1e-7)
+        # the fillets are fitted to 10 nm now (1 nm when the fixture was saved): each of the
+        # 2 z fillets may change its length by about that (measured: under 1 nm each)
+        for sketch, length, z in zip((pair.PinionSketch, pair.GearSketch), measured["sketch_lengths"],
+                                     (pair.PinionTeeth, pair.GearTeeth)):
+            assert sketch.Shape.Length == pytest.approx(length, abs=2 * z * 1e-5)
     finally:
         App.closeDocument(doc.Name)
 

@@ -31,9 +31,9 @@ def pair(doc):
 
 
 def test_default_pair_children_and_one_recompute(doc, pair):
-    assert pair.PinionSketch.TypeId == "Sketcher::SketchObject"
-    assert pair.GearSketch.TypeId == "Sketcher::SketchObject"
-    assert pair.PinionSolid.TypeId == "Part::Extrusion" and pair.GearSolid.Base == pair.GearSketch
+    assert pair.PinionSketch.isDerivedFrom("Sketcher::SketchObject")
+    assert pair.GearSketch.isDerivedFrom("Sketcher::SketchObject")
+    assert pair.PinionSolid.GearWbType == "WheelSolid" and pair.GearSolid.Base == pair.GearSketch
     assert all_up_to_date(doc), states(doc)
     for name in ("PinionSolid", "GearSolid"):
         shape = getattr(pair, name).Shape
@@ -322,7 +322,7 @@ def test_make_solids_off_and_on(doc, pair):
     pair.MakeSolids = False
     doc.recompute()
     assert pair.PinionSolid is None and pair.GearSolid is None
-    assert [o.TypeId for o in doc.Objects].count("Part::Extrusion") == 0
+    assert [o.Name for o in doc.Objects if "Solid" in o.Name] == []
     pair.MakeSolids = True
     doc.recompute()
     assert pair.PinionSolid.Shape.Volume > 0 and all_up_to_date(doc)

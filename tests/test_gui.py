@@ -182,9 +182,11 @@ def test_deleting_the_pair_takes_its_children(gui):
     assert sorted(seen["before"]) == sorted(["SpurGearPair", "PinionSketch", "GearSketch",
                                              "PinionSolid", "GearSolid"])
     assert seen["after"] == []
-    # FreeCAD still asks about the pair's own sketches and solids: they link back to it
-    # (see the README's limits); Yes deletes all five in one undo step
-    assert len(seen["asked"]) == 1 and "referencing objects" in seen["asked"][0]
+    # the children refer to the pair, but their view providers tell Std_Delete that the
+    # pair may go (it takes them along): no "referencing objects might break" question
+    assert seen["asked"] == []
+    assert seen["tree"] == {"PinionSolid": ["PinionSketch"], "GearSolid": ["GearSketch"]}
+    assert all(icon.endswith("WheelSolid.svg") for icon in seen["solid_icons"])
     assert seen["undo_names"] == ["Delete"] and seen["after_undo"] == sorted(seen["before"])
 
 

@@ -1,11 +1,13 @@
 """The pair's children: a sketch per wheel, and with MakeSolids a solid per
-wheel extruded from it. Each child links back to the pair (so it recomputes
-after the pair); the pair links down through hidden links."""
+wheel extruded from it (``wheel_solid``; older files hold a Part::Extrusion).
+Each child links back to the pair (so it recomputes after the pair); the pair
+links down through hidden links."""
 from __future__ import annotations
 
 from typing import Any
 
 from ..core.result_schema import WHEELS
+from .wheel_solid import add_wheel_solid, is_wheel_solid
 
 CHILDREN = {f"{w}{kind}": f"The {w.lower()}'s {kind.lower()}"
             for w in WHEELS for kind in ("Sketch", "Solid")}
@@ -15,7 +17,7 @@ def is_child(child: Any, pair: Any) -> bool:
     """The child (sketch, or solid made from one) belongs to this pair."""
     if child is None:
         return False
-    if child.TypeId == "Part::Extrusion":
+    if is_wheel_solid(child) or child.TypeId == "Part::Extrusion":
         return is_child(child.Base, pair)
     return getattr(child, "GearPair", None) == pair
 
@@ -27,7 +29,9 @@ def attach_children(obj: Any) -> None:
     for w in WHEELS:
         if is_child(getattr(obj, f"{w}Sketch"), obj):
             continue
-        sk = doc.addObject("Sketcher::SketchObject", f"{w}Sketch")
+        # a Python sketch, so that its view provider can let the pair be deleted without
+        # asking (Std_Delete asks every referencing object; a C++ sketch always objects)
+        sk = doc.addObject("Sketcher::SketchObjectPython", f"{w}Sketch")
         sk.addProperty("App::PropertyLink", "GearPair", "Gear pair",
                        "The gear pair that writes this sketch")
         sk.GearPair = obj
@@ -44,11 +48,7 @@ def sync_solids(obj: Any) -> None:
         solid = getattr(obj, f"{w}Solid")
         ours = is_child(solid, obj)
         if obj.MakeSolids and not ours:
-            solid = doc.addObject("Part::Extrusion", f"{w}Solid")
-            solid.Base = getattr(obj, f"{w}Sketch")
-            solid.DirMode = "Normal"
-            solid.Solid = True
-            solid.setExpression("LengthFwd", f"{obj.Name}.FaceWidth")
+            solid = add_wheel_solid(doc, f"{w}Solid", getattr(obj, f"{w}Sketch"), f"{obj.Name}.FaceWidth")
             solid.Label = f"{obj.Label}_{w}"
             setattr(obj, f"{w}Solid", solid)
         elif not obj.MakeSolids and ours:

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 from typing import Any
 
+from ..app.wheel_solid import is_wheel_solid
 from ..core.result_schema import WHEELS
 from .icons import status_icon
+from .child_views import ViewProviderWheelSketch, ViewProviderWheelSolid
 
 SOLID_COLOURS = {"Pinion": (0.24, 0.52, 0.78), "Gear": (0.90, 0.64, 0.22)}
 
@@ -22,9 +24,15 @@ class ViewProviderSpurGearPair:
         # the tree asks for the icon once; a new Status must tell it to ask again
         if prop == "Status":
             self.ViewObject.signalChangeIcon()
+        if obj.Document.Restoring:
+            return
         wheel = prop.removesuffix("Solid")
-        if wheel != prop and wheel in SOLID_COLOURS and not obj.Document.Restoring:
+        if wheel != prop and wheel in SOLID_COLOURS:
             self._new_solid(obj, wheel)
+        sketch = getattr(obj, prop, None) if prop.removesuffix("Sketch") in SOLID_COLOURS else None
+        if sketch is not None and sketch.ViewObject is not None and sketch.ViewObject.Proxy is None \
+                and sketch.TypeId == "Sketcher::SketchObjectPython":
+            ViewProviderWheelSketch(sketch.ViewObject)
 
     def _new_solid(self, obj: Any, wheel: str) -> None:
         """A new solid takes its wheel's colour (a reopened one keeps what the user
@@ -33,6 +41,8 @@ class ViewProviderSpurGearPair:
         solid, sketch = getattr(obj, f"{wheel}Solid"), getattr(obj, f"{wheel}Sketch", None)
         if solid is not None and solid.ViewObject is not None:
             solid.ViewObject.ShapeColor = SOLID_COLOURS[wheel]
+            if is_wheel_solid(solid) and solid.ViewObject.Proxy is None:
+                ViewProviderWheelSolid(solid.ViewObject)
         if sketch is not None and sketch.ViewObject is not None:
             sketch.ViewObject.Visibility = solid is None
 

@@ -1,0 +1,155 @@
+"""The wheels' solids as a user uses them: exactly the sketch's outline extruded,
+the base of a PartDesign Body with a bore pocketed through it, cut by Part::Cut,
+rebuilt only as far as an edit needs, and alive again after a file went through
+a FreeCAD without gearwb."""
+from __future__ import annotations
+
+import math
+import os
+
+import FreeCAD as App
+import Part
+import pytest
+
+import gearwb
+from conftest import reopen
+from test_documents import freecadcmd, up_to_date
+
+VOLUME_REL = 1e-9
+
+
+@pytest.mark.parametrize("inputs", [{}, {"PinionTeeth": 8, "GearTeeth": 61, "FaceWidth": 3.5},
+                                    {"Module": 5, "PinionProfileShift": 0.4, "FaceWidth": 42}])
+def test_solid_is_the_sketch_outline_extruded(doc, inputs):
+    """Against FreeCAD's own extrusion of the same sketch (FaceMakerBullseye,
+    found plane): the same volume, and nothing of either outside the other."""
+    pair = gearwb.make_spur_gear_pair(doc, **inputs)
+    for w in ("Pinion", "Gear"):
+        solid, sketch = getattr(pair, f"{w}Solid").Shape, getattr(pair, f"{w}Sketch")
+        oracle = doc.addObject("Part::Extrusion", f"{w}Oracle")
+        oracle.Base, oracle.DirMode, oracle.Solid = sketch, "Normal", True
+        oracle.LengthFwd = pair.FaceWidth
+        doc.recompute()
+        assert solid.isValid() and len(solid.Solids) == 1
+        assert solid.Volume == pytest.approx(oracle.Shape.Volume, rel=VOLUME_REL)
+        assert solid.common(oracle.Shape).Volume == pytest.approx(solid.Volume, rel=VOLUME_REL)
+        assert solid.BoundBox.ZLength == pytest.approx(pair.FaceWidth.Value, abs=1e-9)
+        # its bottom face is the sketch's outline, where the sketch is
+        assert (solid.BoundBox.Center - sketch.Shape.BoundBox.Center).Length == \
+            pytest.approx(pair.FaceWidth.Value / 2, abs=1e-9)
+
+
+def test_face_width_and_placement_edits_rewrite_no_outline(doc, monkeypatch):
+    """A FaceWidth edit re-extrudes and a move only moves: the pair writes no
+    sketch. (FreeCAD still recomputes the sketches after the pair, as it does
+    every object that depends on a recomputed one: the README's limits.)"""
+    import gearwb.app.feature as feature
+
+    written = []
+    write = feature.write_wheel_sketch
+
+    def counted(sketch, *args):
+        written.append(sketch.Name)
+        return write(sketch, *args)
+
+    monkeypatch.setattr(feature, "write_wheel_sketch", counted)
+    pair = gearwb.make_spur_gear_pair(doc, PinionTeeth=19, GearTeeth=41)
+    assert written == ["PinionSketch", "GearSketch"]
+    written.clear()
+    pair.FaceWidth = 17
+    doc.recompute()
+    assert written == [] and up_to_date(doc)
+    assert pair.GearSolid.Shape.BoundBox.ZLength == pytest.approx(17, abs=1e-9)
+    pair.Placement = App.Placement(App.Vector(3, 4, 5), App.Rotation(App.Vector(0, 0, 1), 30))
+    doc.recompute()
+    assert written == [] and up_to_date(doc)
+    gear_centre = pair.GearSolid.Shape.Solids[0].CenterOfMass
+    expected = App.Vector(3, 4, 5 + 17 / 2) + App.Rotation(App.Vector(0, 0, 1), 30).multVec(
+        App.Vector(pair.CentreDistance.Value, 0, 0))
+    assert (gear_centre - expected).Length < 1e-6
+    pair.GearTeeth = 42  # an outline input does rewrite it
+    doc.recompute()
+    assert written == ["PinionSketch", "GearSketch"] and up_to_date(doc)
+
+
+def test_solid_is_the_base_of_a_body_with_a_pocketed_bore(doc):
+    """As a designer finishes a wheel: a PartDesign Body on the solid, a 20 mm bore
+    sketched on its top face at the wheel's centre, pocketed through all."""
+    import sys
+
+    # FreeCAD imported as a library does not put its Mod folders on the path
+    sys.path.append(os.path.join(App.getResourceDir(), "Mod"))  # last: its Part/ must not hide Part.so
+    pair = gearwb.make_spur_gear_pair(doc, FaceWidth=12)
+    gear = pair.GearSolid
+    body = doc.addObject("PartDesign::Body", "Body")
+    body.BaseFeature = gear
+    bore = body.newObject("Sketcher::SketchObject", "Bore")
+    bore.Placement = App.Placement(App.Vector(pair.CentreDistance.Value, 0, 12), App.Rotation())
+    bore.addGeometry(Part.Circle(App.Vector(), App.Vector(0, 0, 1), 10), False)
+    pocket = body.newObject("PartDesign::Pocket", "Pocket")
+    pocket.Profile = bore
+    pocket.Type = "ThroughAll"
+    doc.recompute()
+    assert pocket.Shape.isValid() and len(pocket.Shape.Solids) == 1, pocket.State
+    assert gear.Shape.Volume - pocket.Shape.Volume == pytest.approx(math.pi * 10 ** 2 * 12, rel=1e-9)
+    # the pair still drives it: more teeth, and the body follows with its bore
+    before = pocket.Shape.Volume
+    pair.GearTeeth = 45
+    doc.recompute()
+    assert pocket.Shape.Volume > before and pocket.Shape.isValid() and up_to_date(doc)
+    assert gear.Shape.Volume - pocket.Shape.Volume == pytest.approx(math.pi * 10 ** 2 * 12, rel=1e-9)
+
+
+def test_solid_cut_by_part_cut_follows_the_pair(doc):
+    pair = gearwb.make_spur_gear_pair(doc)
+    hub = doc.addObject("Part::Cylinder", "Hub")
+    hub.Radius, hub.Height = 8, 10
+    cut = doc.addObject("Part::Cut", "Cut")
+    cut.Base, cut.Tool = pair.PinionSolid, hub
+    doc.recompute()
+    assert cut.Shape.isValid()
+    assert cut.Shape.Volume == pytest.approx(pair.PinionSolid.Shape.Volume - math.pi * 64 * 10, rel=1e-9)
+    pair.FaceWidth = 14  # the hub stays 10 mm high, inside the wider wheel
+    doc.recompute()
+    assert pair.PinionSolid.Shape.BoundBox.ZLength == pytest.approx(14, abs=1e-9)
+    assert cut.Shape.Volume == pytest.approx(pair.PinionSolid.Shape.Volume - math.pi * 64 * 10, rel=1e-9)
+    assert up_to_date(doc)
+
+
+def test_solid_saved_and_reopened_keeps_its_shape_and_recomputes(doc, tmp_path):
+    pair = gearwb.make_spur_gear_pair(doc, PinionTeeth=14, GearTeeth=33)
+    volumes = [pair.PinionSolid.Shape.Volume, pair.GearSolid.Shape.Volume]
+    doc = reopen(App, doc, tmp_path / "solids.FCStd")
+    pair = doc.getObject("SpurGearPair")
+    assert [pair.PinionSolid.Shape.Volume, pair.GearSolid.Shape.Volume] == pytest.approx(volumes, rel=1e-12)
+    pair.PinionTeeth = 15
+    doc.recompute()
+    assert pair.PinionSolid.Shape.Volume > volumes[0] and up_to_date(doc)
+
+
+def test_a_solid_saved_without_gearwb_follows_edits_again(doc, tmp_path):
+    """A FreeCAD without gearwb saves the solid with a null proxy; with gearwb
+    back, the solid is revived with the pair and extrudes the new outline."""
+    from conftest import ROOT
+
+    gearwb.make_spur_gear_pair(doc, PinionTeeth=15, GearTeeth=27)
+    path = tmp_path / "pair.FCStd"
+    doc.saveAs(str(path))
+    bare, installed = tmp_path / "bare", tmp_path / "installed"
+    (bare / "Mod").mkdir(parents=True)
+    (installed / "Mod").mkdir(parents=True)
+    os.symlink(ROOT, installed / "Mod" / "gearwb")
+    run = freecadcmd(f"import FreeCAD as App\nd = App.openDocument({str(path)!r})\nd.save()\n", bare, tmp_path)
+    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
+    edit = ("import FreeCAD as App, sys\n"
+            f"d = App.openDocument({str(path)!r})\n"
+            "s = d.getObject('GearSolid')\n"
+            "assert type(s.Proxy).__name__ == 'WheelSolid', s.Proxy\n"
+            "before = s.Shape.Volume\n"
+            "p = d.getObject('SpurGearPair')\n"
+            "p.GearTeeth = 31\n"
+            "d.recompute()\n"
+            "assert s.Shape.Volume > 1.2 * before, (s.Shape.Volume, before)\n"
+            "sys.exit(0 if all(o.State == ['Up-to-date'] for o in d.Objects) else 4)\n")
+    run = freecadcmd(edit, installed, tmp_path)
+    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
