@@ -64,28 +64,68 @@ def bench_sketch() -> list[tuple[str, str]]:
     return rows
 
 
+class _ObjectTimes:
+    """Per object, the wall time of its part of one doc.recompute(): from the end
+    of the previous object (or the start, set by the caller) to its own end."""
+
+    def __init__(self) -> None:
+        self.start = 0.0
+        self.times: dict[str, float] = {}
+
+    def slotRecomputedObject(self, obj: object) -> None:
+        now = time.perf_counter()
+        self.times[obj.Name] = now - self.start  # type: ignore[attr-defined]
+        self.start = now
+
+
 def bench_pair() -> list[tuple[str, str]]:
+    """The pair's recompute after an edit, broken down by phase: in the pair
+    (design, both profiles, both sketch writes, the rest: results and the live
+    mesh check), each sketch's own recompute (the Sketcher), each solid's (face
+    and prism). Medians of 7 edits; then a FaceWidth and a Placement edit."""
     import FreeCAD as App
-    from gearwb import make_spur_gear_pair
+    from gearwb import design_pair, make_spur_gear_pair
+    from gearwb.app.sketch import write_wheel_sketch
+    from gearwb.core.profile import wheel_profile
 
     rows = []
-    for z1, z2 in ((20, 40), (20, 100), (40, 400)):
+    clock = _ObjectTimes()
+    App.addDocumentObserver(clock)
+    for z1, z2 in ((20, 60), (20, 200), (40, 400)):
         doc = App.newDocument("bench_pair")
         pair = make_spur_gear_pair(doc, PinionTeeth=z1, GearTeeth=z2)
-        angles = iter([20.5, 20.0] * 10)
-
-        def change_and_recompute():
-            pair.PressureAngle = next(angles)
-            doc.recompute()
-
-        t = best_of(change_and_recompute, 5)
-        pair.MakeSolids = False
+        d = design_pair(PinionTeeth=z1, GearTeeth=z2)
+        design = best_of(lambda: design_pair(PinionTeeth=z1, GearTeeth=z2), 5, 20)
+        profiles = best_of(lambda: [wheel_profile(d, w) for w in d.wheels], 5)
+        scratch = [doc.addObject("Sketcher::SketchObject", f"Scratch{w.name}") for w in d.wheels]
+        writes = best_of(lambda: [write_wheel_sketch(sk, d, w) for sk, w in zip(scratch, d.wheels)], 5)
+        for sk in scratch:
+            doc.removeObject(sk.Name)
         doc.recompute()
-        t_sketches = best_of(change_and_recompute, 5)
-        rows.append((f"pair recompute after an input change, {z1}/{z2}",
-                     f"{t * 1e3:.0f} ms with solids, {t_sketches * 1e3:.0f} ms sketches only "
-                     f"({t / (z1 + z2) * 1e3:.2f} ms/tooth)"))
+
+        def edit(name: str, value: object) -> tuple[float, dict[str, float]]:
+            setattr(pair, name, value)
+            clock.start = t0 = time.perf_counter()
+            doc.recompute()
+            return time.perf_counter() - t0, dict(clock.times)
+
+        runs = [edit("PressureAngle", 20.5 if k % 2 == 0 else 20.0) for k in range(7)]
+        total = _median([t for t, _ in runs])
+        part = {name: _median([times.get(name, 0.0) for _, times in runs])
+                for name in ("SpurGearPair", "PinionSketch", "GearSketch", "PinionSolid", "GearSolid")}
+        rest = part["SpurGearPair"] - design - profiles - writes
+        width = _median([edit("FaceWidth", 10.0 + k % 2)[0] for k in range(5)])
+        move = _median([edit("Placement", App.Placement(App.Vector(k % 2, 0, 0), App.Rotation()))[0]
+                        for k in range(5)])
+        ms = {k: f"{v * 1e3:.0f}" for k, v in part.items()}
+        rows.append((f"pair recompute after an edit, {z1}/{z2}",
+                     f"{total * 1e3:.0f} ms = pair {ms['SpurGearPair']} (design {design * 1e3:.1f}, profiles "
+                     f"{profiles * 1e3:.0f}, sketch writes {writes * 1e3:.0f}, results and mesh check "
+                     f"{max(rest, 0) * 1e3:.0f}) + Sketcher {ms['PinionSketch']} + {ms['GearSketch']} + solids "
+                     f"{ms['PinionSolid']} + {ms['GearSolid']}; FaceWidth edit {width * 1e3:.0f} ms, "
+                     f"Placement edit {move * 1e3:.0f} ms"))
         App.closeDocument(doc.Name)
+    App.removeDocumentObserver(clock)
     return rows
 
 
@@ -218,8 +258,33 @@ def bench_against_gears_workbench() -> list[tuple[str, str]]:
             size_a, size_b = os.path.getsize(ours_step), os.path.getsize(theirs_step)
             rows.append(("STEP of the default pair: gearwb / Gears workbench",
                          f"{size_a / 1e6:.2f} / {size_b / 1e6:.2f} MB ({size_a / size_b:.1f}x; goal 0.5x)"))
+            rows.append(_document_sizes(involute_gear, folder, z1, z2))
         App.closeDocument(doc.Name)
     return rows
+
+
+def _document_sizes(involute_gear: object, folder: str, z1: int, z2: int) -> tuple[str, str]:
+    """The saved FreeCAD document: the default pair alone, against the anchor's two gears alone."""
+    import FreeCAD as App
+    from gearwb import make_spur_gear_pair
+
+    sizes = []
+    for kind in ("gearwb", "anchor"):
+        doc = App.newDocument(f"size_{kind}")
+        if kind == "gearwb":
+            make_spur_gear_pair(doc, PinionTeeth=z1, GearTeeth=z2)
+        else:
+            for z in (z1, z2):
+                g = doc.addObject("Part::FeaturePython", "anchor")
+                involute_gear(g)  # type: ignore[operator]
+                g.num_teeth, g.module, g.height = z, 2.0, 10.0
+            doc.recompute()
+        path = os.path.join(folder, f"{kind}.FCStd")
+        doc.saveAs(path)
+        sizes.append(os.path.getsize(path))
+        App.closeDocument(doc.Name)
+    return ("FreeCAD document of the default pair: gearwb / Gears workbench",
+            f"{sizes[0] / 1e6:.2f} / {sizes[1] / 1e6:.2f} MB ({sizes[0] / sizes[1]:.1f}x; goal 0.5x)")
 
 
 STARTUP_PROBE = """

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import collections
+import math
 import os
 import random
 import sys
@@ -85,7 +86,14 @@ def radii(sketch) -> tuple[float, float]:
 
 def geometry(pair) -> tuple:
     return (pair.PinionSketch.GeometryCount, pair.GearSketch.GeometryCount,
-            round(pair.PinionSketch.Shape.Length, 9), round(pair.GearSketch.Shape.Length, 9))
+            pair.PinionSketch.Shape.Length, pair.GearSketch.Shape.Length)
+
+
+def same_geometry(a: tuple, b: tuple) -> bool:
+    """Counts equal, lengths within 1e-12 relative: a file keeps the poles to the
+    last digits, and OCC's length of the read-back curves moves by a few 1e-10 mm
+    on a 30 m outline."""
+    return a[:2] == b[:2] and all(math.isclose(x, y, rel_tol=1e-12) for x, y in zip(a[2:], b[2:]))
 
 
 class Soak:
@@ -154,12 +162,12 @@ class Soak:
 
     def save_and_reopen(self, n: int) -> None:
         path = os.path.join(self.folder, "soak.FCStd")
-        before = geometry(self.pair), list(self.pair.Findings)
+        before, findings = geometry(self.pair), list(self.pair.Findings)
         self.doc.saveAs(path)
         App.closeDocument(self.doc.Name)
         self.doc = App.openDocument(path)
         self.pair = self.doc.getObject("SpurGearPair")
-        if (geometry(self.pair), list(self.pair.Findings)) != before:
+        if not same_geometry(geometry(self.pair), before) or list(self.pair.Findings) != findings:
             self.fail(n, "the reopened document differs from the saved one", {})
         self.counts["saved and reopened"] += 1
 

@@ -15,6 +15,12 @@ from ..core.model import PairDesign, WheelDesign
 from ..core.profile import ToothProfile, wheel_profile
 
 _Z = App.Vector(0, 0, 1)
+# The core's splines are quintic Hermite segments, one Bezier each (interior knots
+# of multiplicity 5); they join with equal first and second derivatives, so every
+# interior knot needs only multiplicity 3. OCC removes the other two within this
+# distance (measured: under 1e-14 mm): a third fewer poles, and a curve OCC knows
+# to be C2 rather than C0.
+_C2_MULTIPLICITY, _KNOT_REMOVAL_TOL_MM = 3, 1e-10
 
 
 def part_geometry(segment: Segment) -> Any:
@@ -25,6 +31,8 @@ def part_geometry(segment: Segment) -> Any:
     curve.buildFromPolesMultsKnots([App.Vector(x, y, 0) for x, y in segment.poles],
                                    list(segment.mults), list(segment.knots), False,
                                    segment.degree)
+    for index in range(2, curve.NbKnots):  # 1-based, interior knots only
+        curve.removeKnot(index, _C2_MULTIPLICITY, _KNOT_REMOVAL_TOL_MM)
     return curve
 
 
