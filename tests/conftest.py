@@ -3,6 +3,7 @@ tests that need FreeCAD import it for real and fail (never skip) without it."""
 from __future__ import annotations
 
 import os
+import subprocess
 import sys
 
 import pytest
@@ -37,6 +38,26 @@ def reopen(App, doc, path):
     doc.saveAs(str(path))
     App.closeDocument(doc.Name)
     return App.openDocument(str(path))
+
+
+def up_to_date(doc):
+    return all(o.State == ["Up-to-date"] for o in doc.Objects)
+
+
+def freecadcmd(code, home, cwd):
+    """Run ``code`` in a fresh freecadcmd whose user folder is ``home``."""
+    env = dict(os.environ, FREECAD_USER_HOME=str(home), PYTHONPATH="")
+    return subprocess.run(["freecadcmd", "-c", code], capture_output=True, text=True, timeout=300,
+                          env=env, cwd=str(cwd))
+
+
+def freecad_homes(tmp_path):
+    """Two FreeCAD user folders: one without gearwb, one with it in its Mod folder."""
+    bare, installed = tmp_path / "bare", tmp_path / "installed"
+    (bare / "Mod").mkdir(parents=True)
+    (installed / "Mod").mkdir(parents=True)
+    os.symlink(ROOT, installed / "Mod" / "gearwb")
+    return bare, installed
 
 
 def refused_cleanly(pair):

@@ -4,21 +4,15 @@ where gearwb is not installed, a file from a newer gearwb. Lengths in mm."""
 from __future__ import annotations
 
 import math
-import os
-import subprocess
 import zipfile
 
 import FreeCAD as App
 import pytest
 
 import gearwb
-from conftest import ROOT, refused_cleanly, reopen
+from conftest import freecad_homes, freecadcmd, refused_cleanly, reopen, up_to_date
 
 Z = App.Vector(0, 0, 1)
-
-
-def up_to_date(doc):
-    return all(o.State == ["Up-to-date"] for o in doc.Objects)
 
 
 def same_placement(a, b, tol=0.0):
@@ -132,21 +126,12 @@ def test_undo_and_redo_across_a_failed_edit(doc):
     assert pair.PinionTeeth == 25 and up_to_date(doc)
 
 
-def freecadcmd(code, home, cwd):
-    env = dict(os.environ, FREECAD_USER_HOME=str(home), PYTHONPATH="")
-    return subprocess.run(["freecadcmd", "-c", code], capture_output=True, text=True, timeout=300,
-                          env=env, cwd=str(cwd))
-
-
 def test_without_gearwb_the_children_stay_and_installing_it_brings_the_pair_back(doc, tmp_path):
     pair = gearwb.make_spur_gear_pair(doc, PinionTeeth=15, GearTeeth=27)
     volumes = [pair.PinionSolid.Shape.Volume, pair.GearSolid.Shape.Volume]
     path = tmp_path / "pair.FCStd"
     doc.saveAs(str(path))
-    bare, installed = tmp_path / "bare", tmp_path / "installed"
-    (bare / "Mod").mkdir(parents=True)
-    (installed / "Mod").mkdir(parents=True)
-    os.symlink(ROOT, installed / "Mod" / "gearwb")
+    bare, installed = freecad_homes(tmp_path)
     # a new computer: no gearwb anywhere; the user opens, looks, saves
     look = ("import FreeCAD as App, sys\n"
             f"d = App.openDocument({str(path)!r})\n"
@@ -170,9 +155,13 @@ def test_without_gearwb_the_children_stay_and_installing_it_brings_the_pair_back
             f"d = App.openDocument({str(path)!r})\n"
             "p = d.getObject('SpurGearPair')\n"
             "assert type(p.Proxy).__name__ == 'SpurGearPair', p.Proxy\n"
+            "s = d.getObject('GearSolid')\n"
+            "assert type(s.Proxy).__name__ == 'WheelSolid', s.Proxy\n"
+            "before = s.Shape.Volume\n"
             "p.GearTeeth = 29\n"
             "d.recompute()\n"
             "assert p.GearSketch.GeometryCount == 6 * 29 + 4, p.GearSketch.GeometryCount\n"
+            "assert s.Shape.Volume > 1.1 * before, (s.Shape.Volume, before)  # the solid follows\n"
             "sys.exit(0 if all(o.State == ['Up-to-date'] for o in d.Objects) else 4)\n")
     run = freecadcmd(edit, installed, tmp_path)
     assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]

@@ -1,7 +1,7 @@
 """The wheels' solids as a user uses them: exactly the sketch's outline extruded,
 the base of a PartDesign Body with a bore pocketed through it, cut by Part::Cut,
-rebuilt only as far as an edit needs, and alive again after a file went through
-a FreeCAD without gearwb."""
+rebuilt only as far as an edit needs. (Alive again after a file went through a
+FreeCAD without gearwb: test_documents.)"""
 from __future__ import annotations
 
 import math
@@ -12,8 +12,7 @@ import Part
 import pytest
 
 import gearwb
-from conftest import reopen
-from test_documents import freecadcmd, up_to_date
+from conftest import reopen, up_to_date
 
 VOLUME_REL = 1e-9
 
@@ -125,31 +124,3 @@ def test_solid_saved_and_reopened_keeps_its_shape_and_recomputes(doc, tmp_path):
     pair.PinionTeeth = 15
     doc.recompute()
     assert pair.PinionSolid.Shape.Volume > volumes[0] and up_to_date(doc)
-
-
-def test_a_solid_saved_without_gearwb_follows_edits_again(doc, tmp_path):
-    """A FreeCAD without gearwb saves the solid with a null proxy; with gearwb
-    back, the solid is revived with the pair and extrudes the new outline."""
-    from conftest import ROOT
-
-    gearwb.make_spur_gear_pair(doc, PinionTeeth=15, GearTeeth=27)
-    path = tmp_path / "pair.FCStd"
-    doc.saveAs(str(path))
-    bare, installed = tmp_path / "bare", tmp_path / "installed"
-    (bare / "Mod").mkdir(parents=True)
-    (installed / "Mod").mkdir(parents=True)
-    os.symlink(ROOT, installed / "Mod" / "gearwb")
-    run = freecadcmd(f"import FreeCAD as App\nd = App.openDocument({str(path)!r})\nd.save()\n", bare, tmp_path)
-    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
-    edit = ("import FreeCAD as App, sys\n"
-            f"d = App.openDocument({str(path)!r})\n"
-            "s = d.getObject('GearSolid')\n"
-            "assert type(s.Proxy).__name__ == 'WheelSolid', s.Proxy\n"
-            "before = s.Shape.Volume\n"
-            "p = d.getObject('SpurGearPair')\n"
-            "p.GearTeeth = 31\n"
-            "d.recompute()\n"
-            "assert s.Shape.Volume > 1.2 * before, (s.Shape.Volume, before)\n"
-            "sys.exit(0 if all(o.State == ['Up-to-date'] for o in d.Objects) else 4)\n")
-    run = freecadcmd(edit, installed, tmp_path)
-    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]

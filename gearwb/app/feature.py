@@ -26,6 +26,7 @@ from ..core.profile import ToothProfile, wheel_profile
 from ..core.result_schema import RESULTS, WHEELS, mesh_result_values, result_values
 from .children import CHILDREN, attach_children, is_child, sync_solids
 from .drawing import SHEET_MARK, gear_data_sheets, write_gear_data
+from .proxy_state import TypedProxy
 from .quantities import plain
 from .sketch import write_wheel_sketch
 
@@ -72,14 +73,12 @@ def read_inputs(obj: Any) -> GearPairInputs:
     return GearPairInputs.from_properties(**{s.name: plain(getattr(obj, s.name)) for s in INPUTS})
 
 
-class SpurGearPair:
+class SpurGearPair(TypedProxy):
     """The proxy of a Spur Gear Pair (``Part::FeaturePython``)."""
+    TYPE_ID = TYPE_ID
 
     def __init__(self, obj: Any) -> None:
-        obj.Proxy = self
-        obj.addProperty("App::PropertyString", "GearWbType", "Base", "gearwb object type")
-        obj.GearWbType = TYPE_ID
-        obj.setEditorMode("GearWbType", 2)
+        super().__init__(obj)
         add_properties(obj)
 
     def execute(self, obj: Any) -> None:
@@ -156,17 +155,6 @@ class SpurGearPair:
                 setattr(obj, name, None)
             attach_children(obj)
             obj.touch()
-
-    # The proxy keeps nothing between sessions but its type; both pairs of
-    # methods, since 0.20 on Python 3.11 uses one and 1.0 the other.
-    def dumps(self) -> dict:
-        return {"type": TYPE_ID}
-
-    def loads(self, state: Any) -> None:
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
 
 
 def _show_solved(obj: Any, d: PairDesign) -> None:

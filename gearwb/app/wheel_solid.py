@@ -13,18 +13,18 @@ from typing import Any
 import FreeCAD as App
 import Part
 
+from .proxy_state import TypedProxy
+
 TYPE_ID = "WheelSolid"
 
 
-class WheelSolid:
+class WheelSolid(TypedProxy):
     """Proxy of a Part::FeaturePython; its Base is the wheel's sketch and its
     Length the pair's FaceWidth (an expression, so a width edit only re-extrudes)."""
+    TYPE_ID = TYPE_ID
 
     def __init__(self, obj: Any) -> None:
-        obj.Proxy = self
-        obj.addProperty("App::PropertyString", "GearWbType", "Base", "gearwb object type")
-        obj.GearWbType = TYPE_ID
-        obj.setEditorMode("GearWbType", 2)
+        super().__init__(obj)
         obj.addProperty("App::PropertyLink", "Base", "Wheel solid", "The wheel's sketch")
         obj.addProperty("App::PropertyLength", "Length", "Wheel solid",
                         "The face width (follows the pair's FaceWidth)")
@@ -32,16 +32,6 @@ class WheelSolid:
 
     def execute(self, obj: Any) -> None:
         obj.Shape = extruded_outline(obj.Base.Shape, obj.Length.Value)
-
-    # nothing is kept between sessions but the type (both pairs of methods: 0.20 and 1.0+)
-    def dumps(self) -> dict:
-        return {"type": TYPE_ID}
-
-    def loads(self, state: Any) -> None:
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
 
 
 def extruded_outline(sketch_shape: Any, length_mm: float) -> Any:

@@ -6,10 +6,11 @@ from __future__ import annotations
 from typing import Any
 
 from ..app.children import is_child
+from ..app.proxy_state import StatelessView
 from .icons import icon_path
 
 
-class _PairChildView:
+class _PairChildView(StatelessView):
     def __init__(self, vobj: Any) -> None:
         vobj.Proxy = self
 
@@ -20,18 +21,6 @@ class _PairChildView:
         """Std_Delete asks before deleting an object others refer to; the pair
         removes its own children with it, so nothing is left to break."""
         return is_child(getattr(self, "Object", None), obj)
-
-    def dumps(self) -> None:
-        return None
-
-    def loads(self, state: Any) -> None:
-        return None
-
-    def __getstate__(self) -> None:
-        return None
-
-    def __setstate__(self, state: Any) -> None:
-        return None
 
 
 class ViewProviderWheelSketch(_PairChildView):

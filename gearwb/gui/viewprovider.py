@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from ..app.proxy_state import StatelessView
 from ..app.wheel_solid import is_wheel_solid
 from ..core.result_schema import WHEELS
 from .icons import status_icon
@@ -12,7 +13,7 @@ from .child_views import ViewProviderWheelSketch, ViewProviderWheelSolid
 SOLID_COLOURS = {"Pinion": (0.24, 0.52, 0.78), "Gear": (0.90, 0.64, 0.22)}
 
 
-class ViewProviderSpurGearPair:
+class ViewProviderSpurGearPair(StatelessView):
     def __init__(self, vobj: Any) -> None:
         vobj.Proxy = self
 
@@ -87,15 +88,3 @@ class ViewProviderSpurGearPair:
 
         remove_children(vobj.Object)
         return True
-
-    def dumps(self) -> None:
-        return None
-
-    def loads(self, state: Any) -> None:
-        return None
-
-    def __getstate__(self) -> None:
-        return None
-
-    def __setstate__(self, state: Any) -> None:
-        return None
