@@ -14,7 +14,7 @@ from gearwb import design_pair
 from gearwb.app.sketch import write_wheel_sketch
 from gear_measure import chord_across_tooth, max_radius, over_pins
 
-SIZE_TOL = 1e-7   # 0.1 um
+SIZE_TOL = 1e-7   # mm: 0.1 nm, a thousand times tighter than the 0.1 um asked
 
 
 def inv(a):
