@@ -415,6 +415,27 @@ def preferences():
 
 
 @step
+def edit_wheel_sketch():
+    """Double-clicking a wheel's sketch (a Python sketch since 0.3) opens the
+    Sketcher on it like any sketch; closing it leaves the pair as it was."""
+    doc = new_document("SketchEdit")
+    pair = made_pair(doc)
+    sketch = pair.PinionSketch
+    before = (sketch.GeometryCount, pair.PinionSolid.Shape.Volume)
+    Gui.ActiveDocument.setEdit(sketch.Name)
+    wait(300)
+    in_edit = Gui.ActiveDocument.getInEdit()
+    seen = {"in_edit": in_edit.Object.Name if in_edit else None}
+    Gui.ActiveDocument.resetEdit()
+    wait(300)
+    doc.recompute()
+    seen["closed"] = Gui.ActiveDocument.getInEdit() is None
+    seen["unchanged"] = (sketch.GeometryCount, pair.PinionSolid.Shape.Volume) == before
+    seen["states"] = {o.Name: o.State for o in doc.Objects if {"Touched", "Invalid", "Error"} & set(o.State)}
+    return seen
+
+
+@step
 def delete_pair():
     """Deleting the pair the way a user does (Std_Delete) runs the view provider's
     onDelete, which takes its children with it."""

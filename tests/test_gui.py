@@ -177,6 +177,12 @@ def test_mesh_check_animation_and_export_commands(gui):
     assert seen["kept_on_cancel"]
 
 
+def test_a_wheel_sketch_opens_in_the_sketcher(gui):
+    seen = saw(gui, "edit_wheel_sketch")
+    assert seen["in_edit"] == "PinionSketch"
+    assert seen["closed"] and seen["unchanged"] and seen["states"] == {}, seen
+
+
 def test_deleting_the_pair_takes_its_children(gui):
     seen = saw(gui, "delete_pair")
     assert sorted(seen["before"]) == sorted(["SpurGearPair", "PinionSketch", "GearSketch",
