@@ -255,3 +255,30 @@ def test_root_fillet_is_generated_by_the_basic_rack_within_10nm(doc, inputs):
         for p in edge.discretize(80):
             worst = max(worst, abs(distance_to_generated_fillet(p, root_angle, w.pitch_radius, v_c, rho, 5 * m)))
     assert worst < INVOLUTE_TOL, worst
+
+
+@pytest.mark.parametrize("inputs", [{}, {"PinionTeeth": 31, "PinionProfileShift": 0.4},
+                                    {"PressureAngle": 25, "Module": 4}, {"PinionTeeth": 40, "GearTeeth": 90}])
+def test_every_joint_of_the_built_outline(doc, inputs):
+    """At every vertex of the sketch's wire, from the edges' own tangents: the
+    fillet meets the involute and the root arc tangentially (1e-9 rad), and the
+    involute meets the tip arc at the exact corner of an involute and a circle,
+    90 deg minus the pressure angle at the tip, acos(r_b / r_a)."""
+    d, sk = sketch_of(doc, **inputs)
+    w = d.pinion
+    corner = math.pi / 2 - math.acos(w.base_radius / w.tip_radius)
+    ends = {}
+    for edge in sk.Shape.Edges:
+        for u in (edge.FirstParameter, edge.LastParameter):
+            key = tuple(round(c, 6) for c in edge.valueAt(u))
+            ends.setdefault(key, []).append(edge.tangentAt(u))
+    assert len(ends) == 6 * w.teeth and all(len(t) == 2 for t in ends.values())
+    worst_tangent, worst_corner = 0.0, 0.0
+    for key, (a, b) in ends.items():
+        between = math.asin(min(1.0, abs(a.cross(b).Length)))  # between the tangent lines
+        if abs(math.hypot(key[0], key[1]) - w.tip_radius) < 1e-5:
+            worst_corner = max(worst_corner, abs(between - corner))
+        else:
+            worst_tangent = max(worst_tangent, between)
+    assert worst_tangent < 1e-9, worst_tangent
+    assert worst_corner < 1e-9, worst_corner
