@@ -4,7 +4,7 @@ outcome must be valid geometry agreeing with the design core (measured tip and
 root radii, centre distance) or a clear error with the last good geometry
 kept; the process's memory must not keep growing.
 
-    bash run.sh soak [N] [--seed S]        (N defaults to 1,000)
+    bash run.sh soak [N] [--seed S] [--solids]   (N defaults to 1,000)
 
 Prints the counts, the slowest recompute with its inputs, and the peak memory;
 exits 1 on any failure. tests/test_soak.py runs it with N = 200.
@@ -91,13 +91,13 @@ def geometry(pair) -> tuple:
 
 def same_geometry(a: tuple, b: tuple) -> bool:
     """Counts equal, lengths within 1e-12 relative: a file keeps the poles to the
-    last digits, and OCC's length of the read-back curves moves by a few 1e-10 mm
-    on a 30 m outline."""
+    last digits, and OCC's length of the read-back curves (or of the same sketch
+    rebuilt after a reopen) moves by a few 1e-10 mm on a 30 m outline."""
     return a[:2] == b[:2] and all(math.isclose(x, y, rel_tol=1e-12) for x, y in zip(a[2:], b[2:]))
 
 
 class Soak:
-    def __init__(self, steps: int, seed: int) -> None:
+    def __init__(self, steps: int, seed: int, solids: bool = False) -> None:
         self.steps, self.rng = steps, random.Random(seed)
         self.counts: collections.Counter = collections.Counter()
         self.failures: list[str] = []
@@ -105,7 +105,7 @@ class Soak:
         self.memory: list[float] = []
         self.folder = tempfile.mkdtemp(prefix="gearwb-soak-")
         self.doc = App.newDocument("soak")
-        self.pair = gearwb.make_spur_gear_pair(self.doc, MakeSolids=False)
+        self.pair = gearwb.make_spur_gear_pair(self.doc, MakeSolids=solids)
 
     def fail(self, step: int, what: str, inputs: dict) -> None:
         self.failures.append(f"step {step}: {what}; inputs {inputs}")
@@ -131,7 +131,7 @@ class Soak:
                 self.fail(n, f"refused by the core ({e}) but the pair is {pair.State} / {pair.Status}", current)
             elif not any(str(e) in f for f in pair.Findings):
                 self.fail(n, f"the findings do not say why: {list(pair.Findings)}", current)
-            elif geometry(pair) != before:
+            elif not same_geometry(geometry(pair), before):
                 self.fail(n, "the last good geometry was not kept", current)
             return
         except Exception as e:  # the core itself broke: a bug, never a user's error
@@ -207,8 +207,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("steps", nargs="?", type=int, default=1000)
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--solids", action="store_true", help="with the wheels' solids (slower)")
     opts = parser.parse_args(argv)
-    return Soak(opts.steps, opts.seed).run()
+    return Soak(opts.steps, opts.seed, opts.solids).run()
 
 
 if __name__ == "__main__":
