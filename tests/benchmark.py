@@ -48,26 +48,30 @@ def bench_design() -> list[tuple[str, str]]:
 
 
 def bench_sketch() -> list[tuple[str, str]]:
+    """A wheel's sketch written and recomputed: a wheel sketch (the Sketcher's
+    solve, gearwb's join of the edges) against a plain sketch of the same
+    geometry (the Sketcher's own recompute)."""
     import FreeCAD as App
     from gearwb import design_pair
     from gearwb.core.profile import wheel_profile
     from gearwb.app.sketch import write_wheel_sketch
+    from gearwb.app.wheel_sketch import add_wheel_sketch
 
     rows = []
     doc = App.newDocument("bench_sketch")
     for z in (20, 100, 400):
         d = design_pair(PinionTeeth=z)
-        sk = doc.addObject("Sketcher::SketchObject", f"S{z}")
         profile_s = best_of(lambda: wheel_profile(d, d.pinion), 5)
+        times = []
+        for sk in (add_wheel_sketch(doc, f"W{z}"), doc.addObject("Sketcher::SketchObject", f"S{z}")):
+            def build():
+                write_wheel_sketch(sk, d, d.pinion)
+                doc.recompute()
 
-        def build():
-            write_wheel_sketch(sk, d, d.pinion)
-            sk.touch()
-            doc.recompute()
-
-        t = best_of(build, 3)
-        rows.append((f"sketch build + recompute, z = {z}",
-                     f"{t * 1e3:.1f} ms ({t / z * 1e3:.2f} ms/tooth; profile math {profile_s * 1e3:.1f} ms)"))
+            times.append(best_of(build, 3))
+        rows.append((f"sketch write + recompute, z = {z}",
+                     f"{times[0] * 1e3:.1f} ms ({times[0] / z * 1e3:.2f} ms/tooth; the Sketcher's own recompute "
+                     f"{times[1] * 1e3:.1f} ms; profile math {profile_s * 1e3:.1f} ms)"))
     App.closeDocument(doc.Name)
     return rows
 
@@ -89,7 +93,7 @@ class _ObjectTimes:
 def bench_pair() -> list[tuple[str, str]]:
     """The pair's recompute after an edit, broken down by phase: in the pair
     (design, both profiles, both sketch writes, the rest: results and the live
-    mesh check), each sketch's own recompute (the Sketcher), each solid's (face
+    mesh check), each sketch's own recompute (the Sketcher's solve, gearwb's join), each solid's (face
     and prism). Medians of 7 edits; then a FaceWidth and a Placement edit."""
     import FreeCAD as App
     from gearwb import design_pair, make_spur_gear_pair
@@ -106,7 +110,8 @@ def bench_pair() -> list[tuple[str, str]]:
         design = best_of(lambda: design_pair(PinionTeeth=z1, GearTeeth=z2), 5, 20)
         profiles = best_of(lambda: [wheel_profile(d, w) for w in d.wheels], 5)
         scratch = [doc.addObject("Sketcher::SketchObject", f"Scratch{w.name}") for w in d.wheels]
-        writes = best_of(lambda: [write_wheel_sketch(sk, d, w) for sk, w in zip(scratch, d.wheels)], 5)
+        built = [wheel_profile(d, w) for w in d.wheels]
+        writes = best_of(lambda: [write_wheel_sketch(sk, d, w, p) for sk, w, p in zip(scratch, d.wheels, built)], 5)
         for sk in scratch:
             doc.removeObject(sk.Name)
         doc.recompute()
@@ -137,7 +142,7 @@ def bench_pair() -> list[tuple[str, str]]:
         rows.append((f"pair recompute after an edit, {z1}/{z2}",
                      f"{total * 1e3:.0f} ms = pair {ms['SpurGearPair']} (design {design * 1e3:.1f}, profiles "
                      f"{profiles * 1e3:.0f}, sketch writes {writes * 1e3:.0f}, results and mesh check "
-                     f"{max(rest, 0) * 1e3:.0f}) + Sketcher {ms['PinionSketch']} + {ms['GearSketch']} + solids "
+                     f"{max(rest, 0) * 1e3:.0f}) + sketches {ms['PinionSketch']} + {ms['GearSketch']} + solids "
                      f"{ms['PinionSolid']} + {ms['GearSolid']}; FaceWidth edit {width * 1e3:.0f} ms, "
                      f"Placement edit {move * 1e3:.0f} ms, PinionTorque edit {torque * 1e3:.1f} ms"))
         App.closeDocument(doc.Name)

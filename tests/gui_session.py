@@ -430,7 +430,7 @@ def edit_wheel_sketch():
     wait(300)
     doc.recompute()
     seen["closed"] = Gui.ActiveDocument.getInEdit() is None
-    seen["unchanged"] = (sketch.GeometryCount, pair.PinionSolid.Shape.Volume) == before
+    seen["before"], seen["after"] = before, (sketch.GeometryCount, pair.PinionSolid.Shape.Volume)
     seen["states"] = {o.Name: o.State for o in doc.Objects if {"Touched", "Invalid", "Error"} & set(o.State)}
     return seen
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 from typing import Any
 
 from ..core.result_schema import WHEELS
+from .wheel_sketch import add_wheel_sketch
 from .wheel_solid import add_wheel_solid, is_wheel_solid
 
 CHILDREN = {f"{w}{kind}": f"The {w.lower()}'s {kind.lower()}"
@@ -30,8 +31,9 @@ def attach_children(obj: Any) -> None:
         if is_child(getattr(obj, f"{w}Sketch"), obj):
             continue
         # a Python sketch, so that its view provider can let the pair be deleted without
-        # asking (Std_Delete asks every referencing object; a C++ sketch always objects)
-        sk = doc.addObject("Sketcher::SketchObjectPython", f"{w}Sketch")
+        # asking (Std_Delete asks every referencing object; a C++ sketch always objects),
+        # and so that it can shape its generated outline itself (wheel_sketch)
+        sk = add_wheel_sketch(doc, f"{w}Sketch")
         sk.addProperty("App::PropertyLink", "GearPair", "Gear pair",
                        "The gear pair that writes this sketch")
         sk.GearPair = obj

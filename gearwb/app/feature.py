@@ -30,6 +30,7 @@ from .drawing import SHEET_MARK, gear_data_sheets, write_gear_data
 from .proxy_state import TypedProxy
 from .quantities import plain, to_internal
 from .sketch import write_wheel_sketch
+from .wheel_sketch import adopt_sketch
 
 TYPE_ID = "SpurGearPair"
 # the codes of an error that leaves the last good geometry in place: nothing is current
@@ -124,6 +125,7 @@ class SpurGearPair(TypedProxy):
         for w, wheel, profile in zip(WHEELS, d.wheels, profiles):
             sketch = getattr(obj, f"{w}Sketch")
             if sketch is not None:  # children are made outside a recompute (attach_children)
+                adopt_sketch(sketch)
                 write_wheel_sketch(sketch, d, wheel, profile)
 
     def _place_sketches(self, obj: Any, placements: tuple[Any, Any]) -> None:

@@ -13,6 +13,7 @@ import Sketcher
 from ..core.curves import Arc, Segment
 from ..core.model import PairDesign, WheelDesign
 from ..core.profile import ToothProfile, wheel_profile
+from .wheel_sketch import generated_write
 
 _Z = App.Vector(0, 0, 1)
 # The core's splines are quintic Hermite segments, one Bezier each (interior knots
@@ -65,10 +66,11 @@ def write_wheel_sketch(sketch: Any, d: PairDesign, w: WheelDesign,
     sketch recomputes in milliseconds instead of seconds."""
     profile = profile or wheel_profile(d, w)
     outline = wheel_geometry(profile)
-    sketch.deleteAllGeometry()
-    sketch.addGeometry(outline, False)
-    sketch.addGeometry(construction_circles(w), True)
-    sketch.addConstraint(_blocks(range(len(outline) + 4)))
+    with generated_write(sketch):
+        sketch.deleteAllGeometry()
+        sketch.addGeometry(outline, False)
+        sketch.addGeometry(construction_circles(w), True)
+        sketch.addConstraint(_blocks(range(len(outline) + 4)))
     return profile
 
 

@@ -1,0 +1,106 @@
+"""A wheel's sketch: a Sketcher sketch (``Sketcher::SketchObjectPython``) whose
+recompute is solved by the Sketcher and shaped by gearwb.
+
+The Sketcher's recompute is a solve and then the building of the sketch's shape
+from the solved geometry. For a generated outline the shape building is nearly
+all of it: 100 ms for a 400-tooth wheel on FreeCAD 0.20 and 290 ms on 1.1,
+where the solve of its Block-constrained geometry takes 21 ms (its wire
+joining grows with the square of the edges). So while the sketch holds only
+what the pair wrote, its recompute runs the Sketcher's solve and joins the
+solved geometry's edges itself, in linear time: the same edges, the same
+closed wire. Anything else -- the user edited the sketch, attached it, or a
+file was just opened -- gets the Sketcher's own recompute: the proxy's
+execute returns False, which makes FreeCAD run the C++ one.
+"""
+from __future__ import annotations
+
+from contextlib import contextmanager
+from typing import Any, Iterator
+
+import Part
+
+from .proxy_state import TypedProxy
+
+TYPE_ID = "WheelSketch"
+# an edit of these is the user's (or an undo's), unless the pair or the solve makes it
+_CONTENT = frozenset(["Geometry", "Constraints", "ExternalGeometry", "Support",
+                      "AttachmentSupport", "MapMode"])
+# how far apart two curve ends may be and still be joined, mm: the outline's
+# ends meet within 1e-12 mm (each tooth a turned copy of the first)
+_JOIN_TOLERANCE_MM = 1e-7
+
+
+class WheelSketch(TypedProxy):
+    TYPE_ID = TYPE_ID
+
+    def writing(self) -> Any:
+        return _generated(self)
+
+    def onChanged(self, obj: Any, prop: str) -> None:
+        if prop in _CONTENT and not getattr(self, "_writing", False):
+            self._generated = self._shaped = False
+
+    def execute(self, obj: Any) -> bool:
+        """True when done here; False hands the recompute to the Sketcher."""
+        if not getattr(self, "_generated", False) or obj.MapMode != "Deactivated":
+            return False
+        if getattr(self, "_shaped", False):   # nothing written since: the shape is current
+            return True
+        with _generated(self):
+            if obj.solve() != 0:
+                return False
+        obj.Shape = outline_shape(obj)
+        self._shaped = True
+        return True
+
+
+@contextmanager
+def _generated(proxy: WheelSketch) -> Iterator[None]:
+    """Changes made inside are gearwb's own: the sketch still holds only what the pair wrote."""
+    proxy._writing = True
+    try:
+        yield
+    finally:
+        proxy._writing = False
+    proxy._generated = True
+    proxy._shaped = False
+
+
+def outline_shape(sketch: Any) -> Any:
+    """The sketch's shape as the Sketcher makes it, from its normal (not
+    construction) geometry: one wire if the edges close into one, else a
+    compound of the wires; unplaced (FreeCAD places it by the sketch's Placement)."""
+    edges = [g.toShape() for i, g in enumerate(sketch.Geometry) if not sketch.getConstruction(i)]
+    if not edges:
+        return Part.Shape()
+    wires = Part.Compound(edges).connectEdgesToWires(False, _JOIN_TOLERANCE_MM).Wires
+    return wires[0] if len(wires) == 1 else Part.Compound(wires)
+
+
+def add_wheel_sketch(doc: Any, name: str) -> Any:
+    sketch = doc.addObject("Sketcher::SketchObjectPython", name)
+    WheelSketch(sketch)
+    return sketch
+
+
+@contextmanager
+def generated_write(sketch: Any) -> Iterator[None]:
+    """Write gearwb's geometry into ``sketch``: a wheel sketch then knows that it
+    holds only generated geometry (a plain sketch recomputes as any other)."""
+    proxy = getattr(sketch, "Proxy", None)
+    if isinstance(proxy, WheelSketch):
+        with proxy.writing():
+            yield
+    else:
+        yield
+
+
+def adopt_sketch(obj: Any) -> None:
+    """Give a pair's Python sketch its proxy where it has none: gearwb 0.3 and 0.4
+    made their sketches without one, and a file saved without gearwb holds a null one."""
+    if obj.TypeId != "Sketcher::SketchObjectPython" or obj.Proxy is not None:
+        return
+    if "GearWbType" in obj.PropertiesList:
+        obj.Proxy = WheelSketch.__new__(WheelSketch)
+    else:
+        WheelSketch(obj)
