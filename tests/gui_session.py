@@ -257,12 +257,19 @@ def edit_by_double_click():
     return seen
 
 
+def same_volume(a, b):
+    """The same solid, built again: its volume summed over faces whose edges may
+    start elsewhere (the Sketcher's wire or gearwb's) agrees to float rounding."""
+    return abs(a - b) <= 1e-12 * abs(b)
+
+
 @step
 def edit_then_cancel():
     """Cancel on an edited pair leaves it exactly as it was."""
     doc = new_document("EditCancel")
     pair = made_pair(doc)
-    before = (pair.GearTeeth, pair.GearSketch.GeometryCount, pair.GearSolid.Shape.Volume, list(doc.UndoNames))
+    before = (pair.GearTeeth, pair.GearSketch.GeometryCount, list(doc.UndoNames))
+    volume = pair.GearSolid.Shape.Volume
     Gui.ActiveDocument.setEdit(pair.Name, 0)
     wait(300)
     opened = panel() is not None
@@ -272,8 +279,9 @@ def edit_then_cancel():
     previewed = (pair.GearTeeth, pair.GearSketch.GeometryCount)
     press(QtGui.QDialogButtonBox.Cancel)
     wait(200)
-    after = (pair.GearTeeth, pair.GearSketch.GeometryCount, pair.GearSolid.Shape.Volume, list(doc.UndoNames))
+    after = (pair.GearTeeth, pair.GearSketch.GeometryCount, list(doc.UndoNames))
     return {"opened": opened, "closed": panel() is None, "before": before, "after": after, "previewed": previewed,
+            "same_solid": same_volume(pair.GearSolid.Shape.Volume, volume),
             "module": pair.Module.Value, "states": sorted({tuple(o.State) for o in doc.Objects})}
 
 
@@ -705,14 +713,16 @@ def cancel_without_undo():
     press(QtGui.QDialogButtonBox.Cancel)
     seen["after_cancel_new"] = len(doc.Objects)
     pair = made_pair(doc)
-    before = (pair.GearTeeth, pair.GearSketch.GeometryCount, pair.GearSolid.Shape.Volume)
+    before = (pair.GearTeeth, pair.GearSketch.GeometryCount)
+    volume = pair.GearSolid.Shape.Volume
     Gui.ActiveDocument.setEdit(pair.Name, 0)
     wait(300)
     editor("GearTeeth").setValue(33)
     wait(700)
     seen["previewed_edit"] = pair.GearTeeth
     press(QtGui.QDialogButtonBox.Cancel)
-    seen["restored"] = (pair.GearTeeth, pair.GearSketch.GeometryCount, pair.GearSolid.Shape.Volume) == before
+    seen["restored"] = (pair.GearTeeth, pair.GearSketch.GeometryCount) == before \
+        and same_volume(pair.GearSolid.Shape.Volume, volume)
     seen["states"] = sorted({tuple(o.State) for o in doc.Objects})
     return seen
 

@@ -123,7 +123,7 @@ def test_double_click_reopens_the_panel_and_ok_edits(gui):
 def test_cancel_on_an_edited_pair_restores_it(gui):
     seen = saw(gui, "edit_then_cancel")
     assert seen["opened"] and seen["closed"]
-    assert seen["after"] == seen["before"] and seen["module"] == 2.0
+    assert seen["after"] == seen["before"] and seen["same_solid"] and seen["module"] == 2.0
     assert seen["states"] == [["Up-to-date"]]
 
 

@@ -6,11 +6,12 @@ from the solved geometry. For a generated outline the shape building is nearly
 all of it: 100 ms for a 400-tooth wheel on FreeCAD 0.20 and 290 ms on 1.1,
 where the solve of its Block-constrained geometry takes 21 ms (its wire
 joining grows with the square of the edges). So while the sketch holds only
-what the pair wrote, its recompute runs the Sketcher's solve and joins the
-solved geometry's edges itself, in linear time: the same edges, the same
-closed wire. Anything else -- the user edited the sketch, attached it, or a
-file was just opened -- gets the Sketcher's own recompute: the proxy's
-execute returns False, which makes FreeCAD run the C++ one.
+what the pair wrote, its recompute joins the geometry's edges itself, in
+linear time: the same edges, the same closed wire. The Sketcher still solves
+it until it has found it fully constrained (the first time). Anything else --
+the user edited the sketch, attached it, an undo put geometry back, a file was
+just opened -- gets the Sketcher's own recompute: the proxy's execute returns
+False, which makes FreeCAD run the C++ one.
 """
 from __future__ import annotations
 
@@ -46,9 +47,12 @@ class WheelSketch(TypedProxy):
             return False
         if getattr(self, "_shaped", False):   # nothing written since: the shape is current
             return True
-        with _generated(self):
-            if obj.solve() != 0:
-                return False
+        # the Sketcher solves a generated sketch until it has found it fully constrained;
+        # the pair writes nothing else, every geometry Block-constrained, which no solve moves
+        if not getattr(obj, "FullyConstrained", False):
+            with _generated(self):
+                if obj.solve() != 0:
+                    return False
         obj.Shape = outline_shape(obj)
         self._shaped = True
         return True

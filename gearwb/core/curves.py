@@ -93,7 +93,7 @@ CurveJet = Callable[[Array], tuple[Array, Array, Array]]
 @dataclass(frozen=True)
 class Fit:
     spline: BSpline
-    max_deviation_mm: float   # the sampled bound on the distance to the curve (see distance_bound)
+    max_deviation_mm: float   # the sampled bound on the distance to the curve (see distance_bounds)
     segments: int
 
 
@@ -103,26 +103,30 @@ def fit_quintic_hermite(jet: CurveJet, t0: float, t1: float, tolerance_mm: float
 
     Each segment matches the curve's point, first and second derivative at both
     ends (so the spline is C2 and the error falls as h^6 with segment length h).
-    A segment whose distance bound (``distance_bound``, sampled at
+    A segment whose distance bound (``distance_bounds``, sampled at
     ``samples_per_segment`` parameters) exceeds ``tolerance_mm`` is halved, so
-    segments are short only where the curve needs them.
+    segments are short only where the curve needs them; all the segments of a
+    halving are bounded at once.
     """
-    done: list[tuple[float, float, float]] = []
-    todo = [(t0, t1)]
-    while todo:
-        a, b = todo.pop()
-        bound = distance_bound(jet, a, b, samples_per_segment)
-        if bound <= tolerance_mm or len(done) + len(todo) + 1 >= max_segments:
-            done.append((a, b, bound))
-        else:
-            todo += [((a + b) / 2, b), (a, (a + b) / 2)]
-    done.sort()
-    knots = np.array([a for a, _, _ in done] + [t1])
-    return Fit(_hermite_spline(jet, knots), max(bound for _, _, bound in done), len(done))
+    done, bounds_done = [np.array([])], [np.array([])]
+    a, b = np.array([t0], dtype=float), np.array([t1], dtype=float)
+    while a.size:
+        bounds = distance_bounds(jet, a, b, samples_per_segment)
+        ok = bounds <= tolerance_mm
+        if sum(map(len, done)) + 2 * int((~ok).sum()) + int(ok.sum()) > max_segments:
+            ok[:] = True
+        done.append(a[ok])
+        bounds_done.append(bounds[ok])
+        mid = (a[~ok] + b[~ok]) / 2
+        a, b = np.concatenate([a[~ok], mid]), np.concatenate([mid, b[~ok]])
+    starts = np.concatenate(done)
+    knots = np.append(np.sort(starts), t1)
+    return Fit(_hermite_spline(jet, knots), float(np.concatenate(bounds_done).max()), len(starts))
 
 
-def distance_bound(jet: CurveJet, a: float, b: float, samples: int) -> float:
-    """Largest distance from the Hermite segment over [a, b] to the curve, sampled.
+def distance_bounds(jet: CurveJet, a: Array, b: Array, samples: int) -> Array:
+    """For each segment [a_i, b_i], the largest distance from its quintic Hermite
+    segment to the curve, sampled at ``samples`` parameters.
 
     At each sample the segment point S(t) misses the curve point C(t) by
     e = S - C; split along the curve's unit tangent T and normal N, the distance
@@ -132,26 +136,40 @@ def distance_bound(jet: CurveJet, a: float, b: float, samples: int) -> float:
     below 1e-15 mm for the micrometre deviations where the cap does not apply.
     """
     s = (np.arange(samples) + 0.5) / samples
-    t = a + (b - a) * s
+    t = (a[:, None] + (b - a)[:, None] * s).ravel()
     f, d1, d2 = jet(t)
-    e = _hermite_spline(jet, np.array([a, b])).evaluate(t) - f
+    fa, da, dda = jet(a)
+    fb, db, ddb = jet(b)
+    poles = _hermite_poles(np.stack([fa, fb], axis=1), np.stack([da, db], axis=1), np.stack([dda, ddb], axis=1),
+                           (b - a)[:, None])
+    bernstein = np.array([math.comb(5, i) for i in range(6)]) * s[:, None] ** np.arange(6) \
+        * (1 - s[:, None]) ** (5 - np.arange(6))
+    e = np.einsum("si,kid->ksd", bernstein, poles).reshape(-1, 2) - f
     speed = np.linalg.norm(d1, axis=1)
     tangent = d1 / speed[:, None]
     along = np.abs(np.sum(e * tangent, axis=1))
     across = np.abs(e[:, 0] * tangent[:, 1] - e[:, 1] * tangent[:, 0])
     curvature = np.abs(d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]) / speed**3
-    return float(np.max(np.minimum(np.linalg.norm(e, axis=1), across + curvature * along**2 / 2)))
+    bound = np.minimum(np.linalg.norm(e, axis=1), across + curvature * along**2 / 2)
+    return bound.reshape(len(a), samples).max(axis=1)
+
+
+def _hermite_poles(f: Array, d1: Array, d2: Array, h: Array) -> Array:
+    """(segments, 6, 2): the Bezier poles of quintic Hermite segments, from the
+    curve's point and derivatives at both ends of each (f, d1, d2: (segments,
+    2 ends, 2)) and the segments' parameter lengths h (segments, 1)."""
+    p0, p5 = f[:, 0], f[:, 1]
+    p1 = p0 + h * d1[:, 0] / 5
+    p2 = p0 + 2 * h * d1[:, 0] / 5 + h * h * d2[:, 0] / 20
+    p4 = p5 - h * d1[:, 1] / 5
+    p3 = p5 - 2 * h * d1[:, 1] / 5 + h * h * d2[:, 1] / 20
+    return np.stack([p0, p1, p2, p3, p4, p5], axis=1)
 
 
 def _hermite_spline(jet: CurveJet, knots: Array) -> BSpline:
     f, d1, d2 = jet(knots)
-    h = np.diff(knots)[:, None]
-    p0, p5 = f[:-1], f[1:]
-    p1 = p0 + h * d1[:-1] / 5
-    p2 = p0 + 2 * h * d1[:-1] / 5 + h * h * d2[:-1] / 20
-    p4 = p5 - h * d1[1:] / 5
-    p3 = p5 - 2 * h * d1[1:] / 5 + h * h * d2[1:] / 20
-    inner = np.stack([p0, p1, p2, p3, p4], axis=1).reshape(-1, 2)
-    poles = np.vstack([inner, f[-1:]])
+    segments = _hermite_poles(np.stack([f[:-1], f[1:]], axis=1), np.stack([d1[:-1], d1[1:]], axis=1),
+                              np.stack([d2[:-1], d2[1:]], axis=1), np.diff(knots)[:, None])
+    poles = np.vstack([segments[:, :5].reshape(-1, 2), f[-1:]])
     mults = (6,) + (5,) * (len(knots) - 2) + (6,)
     return BSpline(5, poles, knots.astype(float), mults)

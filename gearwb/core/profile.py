@@ -8,7 +8,7 @@ How the outline stays exact: the involute and the fillet are each a degree-5
 B-spline made of quintic Hermite segments in its own parameter (point, first
 and second derivative exact at every knot); a segment is halved until its
 distance from the curve, bounded geometrically from 24 samples (``curves.
-distance_bound``), is under the curve's tolerance. The error of such a segment
+distance_bounds``), is under the curve's tolerance. The error of such a segment
 falls as h^6, so sampling between the knots sees it; the tests measure the
 built FreeCAD edges against the exact curves again, independently.
 The involute is held to 0.1 nm: it is what the shop measures (thickness, span,
