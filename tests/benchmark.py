@@ -266,7 +266,7 @@ def bench_against_gears_workbench() -> list[tuple[str, str]]:
             theirs.append(time.perf_counter() - t0)
         a, b = _median(ours), _median(theirs)
         rows.append((f"recompute after an edit, {z1}/{z2}: gearwb / Gears workbench",
-                     f"{a * 1e3:.0f} / {b * 1e3:.0f} ms ({a / b:.1f}x; goal 0.5x)"))
+                     f"{a * 1e3:.0f} / {b * 1e3:.0f} ms ({a / b:.2f}x; goal 0.5x)"))
         if (z1, z2) == (20, 40):
             folder = tempfile.mkdtemp()
             pair.Module, pair.PinionTeeth, pair.PressureAngle = 2.0, z1, 20.0
@@ -278,7 +278,7 @@ def bench_against_gears_workbench() -> list[tuple[str, str]]:
             Part.Compound([g.Shape for g in gears]).exportStep(theirs_step)
             size_a, size_b = os.path.getsize(ours_step), os.path.getsize(theirs_step)
             rows.append(("STEP of the default pair: gearwb / Gears workbench",
-                         f"{size_a / 1e6:.2f} / {size_b / 1e6:.2f} MB ({size_a / size_b:.1f}x; goal 0.5x)"))
+                         f"{size_a / 1e6:.2f} / {size_b / 1e6:.2f} MB ({size_a / size_b:.2f}x; goal 0.5x)"))
             rows.append(_document_sizes(involute_gear, folder, z1, z2))
         App.closeDocument(doc.Name)
     return rows
@@ -305,7 +305,7 @@ def _document_sizes(involute_gear: object, folder: str, z1: int, z2: int) -> tup
         sizes.append(os.path.getsize(path))
         App.closeDocument(doc.Name)
     return ("FreeCAD document of the default pair: gearwb / Gears workbench",
-            f"{sizes[0] / 1e6:.2f} / {sizes[1] / 1e6:.2f} MB ({sizes[0] / sizes[1]:.1f}x; goal 0.5x)")
+            f"{sizes[0] / 1e6:.2f} / {sizes[1] / 1e6:.2f} MB ({sizes[0] / sizes[1]:.2f}x; goal 0.5x)")
 
 
 STARTUP_PROBE = """
