@@ -124,3 +124,20 @@ def test_solid_saved_and_reopened_keeps_its_shape_and_recomputes(doc, tmp_path):
     pair.PinionTeeth = 15
     doc.recompute()
     assert pair.PinionSolid.Shape.Volume > volumes[0] and up_to_date(doc)
+
+
+def test_the_solids_leave_the_sketches_shapes_their_own(App, doc, tmp_path):
+    """The prism puts each edge's curves on its new faces into the edge: built from the
+    sketch's own edges it put the solid's surfaces into the sketch's shape, and into
+    its saved file (twice its size). A sketch's shape holds its curves only."""
+    import re
+
+    pair = gearwb.make_spur_gear_pair(doc, PinionTeeth=19, GearTeeth=41)
+    doc = reopen(App, doc, tmp_path / "own.FCStd")
+    pair = doc.getObject("SpurGearPair")
+    for w in ("Pinion", "Gear"):
+        sketch, solid = (getattr(pair, f"{w}{kind}").Shape.exportBrepToString() for kind in ("Sketch", "Solid"))
+        counts = dict(re.findall(r"^(Curve2ds|Curves|Surfaces) (\d+)$", sketch, re.M))
+        assert counts == {"Curve2ds": "0", "Curves": str(6 * getattr(pair, f"{w}Teeth")), "Surfaces": "0"}
+        # ... and the solid its own: a surface per lateral face at least (its two caps may share one)
+        assert int(re.search(r"^Surfaces (\d+)$", solid, re.M).group(1)) > 6 * getattr(pair, f"{w}Teeth")

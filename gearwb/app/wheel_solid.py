@@ -43,7 +43,10 @@ def extruded_outline(sketch_shape: Any, length_mm: float) -> Any:
         return Part.Shape()
     placement = sketch_shape.Placement
     normal = placement.Rotation.multVec(App.Vector(0, 0, 1))
-    face = Part.Face(Part.Plane(placement.Base, normal), sketch_shape.Wires)
+    # new edges on the sketch's curves: the prism adds each edge's curves on its faces to
+    # the edge, which would otherwise go into the sketch's shape and its saved file too
+    wires = [w.copy(False) for w in sketch_shape.Wires]
+    face = Part.Face(Part.Plane(placement.Base, normal), wires)
     return face.extrude(normal * length_mm)
 
 
