@@ -93,8 +93,9 @@ class _ObjectTimes:
 def bench_pair() -> list[tuple[str, str]]:
     """The pair's recompute after an edit, broken down by phase: in the pair
     (design, both profiles, both sketch writes, the rest: results and the live
-    mesh check), each sketch's own recompute (the Sketcher's solve, gearwb's join), each solid's (face
-    and prism). Medians of 7 edits; then a FaceWidth and a Placement edit."""
+    mesh check), each sketch's own recompute (the Sketcher's solve, gearwb's
+    join), each solid's (face and prism). Medians of 7 edits; then a FaceWidth
+    and a Placement edit."""
     import FreeCAD as App
     from gearwb import design_pair, make_spur_gear_pair
     from gearwb.app.sketch import write_wheel_sketch

@@ -438,7 +438,7 @@ def edit_wheel_sketch():
     wait(300)
     doc.recompute()
     seen["closed"] = Gui.ActiveDocument.getInEdit() is None
-    seen["before"], seen["after"] = before, (sketch.GeometryCount, pair.PinionSolid.Shape.Volume)
+    seen["unchanged"] = sketch.GeometryCount == before[0] and same_volume(pair.PinionSolid.Shape.Volume, before[1])
     seen["states"] = {o.Name: o.State for o in doc.Objects if {"Touched", "Invalid", "Error"} & set(o.State)}
     return seen
 

@@ -180,9 +180,7 @@ def test_mesh_check_animation_and_export_commands(gui):
 def test_a_wheel_sketch_opens_in_the_sketcher(gui):
     seen = saw(gui, "edit_wheel_sketch")
     assert seen["in_edit"] == "PinionSketch"
-    assert seen["closed"] and seen["states"] == {}, seen
-    (count, volume), (count_after, volume_after) = seen["before"], seen["after"]
-    assert count_after == count and volume_after == pytest.approx(volume, rel=1e-12), seen
+    assert seen["closed"] and seen["unchanged"] and seen["states"] == {}, seen
 
 
 def test_deleting_the_pair_takes_its_children(gui):

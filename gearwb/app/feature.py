@@ -42,7 +42,7 @@ _TEETH_CONSTRAINT = (0, 100 * MAX_TEETH, 1)
 # the Load inputs change results and findings only, never the outlines
 NO_LOAD = {s.name: s.default for s in INPUTS if s.group == LOAD_GROUP}
 # ... so an edit of one rates the pair at once, without a recompute (which would run
-# the Sketcher on both sketches again): these properties are FreeCAD "Output"
+# the pair, its sketches and its solids again): these properties are FreeCAD "Output"
 # properties, which do not touch the pair when they change
 UNTOUCHING = (*NO_LOAD, *LOAD_RESULTS, "Status", "Findings")
 

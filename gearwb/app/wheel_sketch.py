@@ -34,9 +34,6 @@ _JOIN_TOLERANCE_MM = 1e-7
 class WheelSketch(TypedProxy):
     TYPE_ID = TYPE_ID
 
-    def writing(self) -> Any:
-        return _generated(self)
-
     def onChanged(self, obj: Any, prop: str) -> None:
         if prop in _CONTENT and not getattr(self, "_writing", False):
             self._generated = self._shaped = False
@@ -93,7 +90,7 @@ def generated_write(sketch: Any) -> Iterator[None]:
     holds only generated geometry (a plain sketch recomputes as any other)."""
     proxy = getattr(sketch, "Proxy", None)
     if isinstance(proxy, WheelSketch):
-        with proxy.writing():
+        with _generated(proxy):
             yield
     else:
         yield

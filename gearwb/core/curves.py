@@ -54,9 +54,14 @@ class BSpline:
         s = (t - t0) / (t1 - t0)
         p = self.degree
         seg = self.poles[span[:, None] * p + np.arange(p + 1)]  # (len(t), p+1, 2)
-        binom = np.array([math.comb(p, i) for i in range(p + 1)])
-        basis = binom * s[:, None] ** np.arange(p + 1) * (1 - s[:, None]) ** (p - np.arange(p + 1))
-        return np.einsum("ki,kid->kd", basis, seg)
+        return np.einsum("ki,kid->kd", bernstein(p, s), seg)
+
+
+def bernstein(degree: int, s: Array) -> Array:
+    """The Bernstein polynomials of ``degree`` at s in [0, 1]: (len(s), degree + 1)."""
+    i = np.arange(degree + 1)
+    binom = np.array([math.comb(degree, k) for k in i])
+    return binom * s[:, None] ** i * (1 - s[:, None]) ** (degree - i)
 
 
 @dataclass(frozen=True)
@@ -138,13 +143,8 @@ def distance_bounds(jet: CurveJet, a: Array, b: Array, samples: int) -> Array:
     s = (np.arange(samples) + 0.5) / samples
     t = (a[:, None] + (b - a)[:, None] * s).ravel()
     f, d1, d2 = jet(t)
-    fa, da, dda = jet(a)
-    fb, db, ddb = jet(b)
-    poles = _hermite_poles(np.stack([fa, fb], axis=1), np.stack([da, db], axis=1), np.stack([dda, ddb], axis=1),
-                           (b - a)[:, None])
-    bernstein = np.array([math.comb(5, i) for i in range(6)]) * s[:, None] ** np.arange(6) \
-        * (1 - s[:, None]) ** (5 - np.arange(6))
-    e = np.einsum("si,kid->ksd", bernstein, poles).reshape(-1, 2) - f
+    poles = _hermite_poles(jet(a), jet(b), (b - a)[:, None])
+    e = np.einsum("si,kid->ksd", bernstein(5, s), poles).reshape(-1, 2) - f
     speed = np.linalg.norm(d1, axis=1)
     tangent = d1 / speed[:, None]
     along = np.abs(np.sum(e * tangent, axis=1))
@@ -154,22 +154,21 @@ def distance_bounds(jet: CurveJet, a: Array, b: Array, samples: int) -> Array:
     return bound.reshape(len(a), samples).max(axis=1)
 
 
-def _hermite_poles(f: Array, d1: Array, d2: Array, h: Array) -> Array:
+def _hermite_poles(start: tuple[Array, Array, Array], end: tuple[Array, Array, Array], h: Array) -> Array:
     """(segments, 6, 2): the Bezier poles of quintic Hermite segments, from the
-    curve's point and derivatives at both ends of each (f, d1, d2: (segments,
-    2 ends, 2)) and the segments' parameter lengths h (segments, 1)."""
-    p0, p5 = f[:, 0], f[:, 1]
-    p1 = p0 + h * d1[:, 0] / 5
-    p2 = p0 + 2 * h * d1[:, 0] / 5 + h * h * d2[:, 0] / 20
-    p4 = p5 - h * d1[:, 1] / 5
-    p3 = p5 - 2 * h * d1[:, 1] / 5 + h * h * d2[:, 1] / 20
+    curve's jet (point, first and second derivative, each (segments, 2)) at the
+    start and at the end of each, and the segments' parameter lengths h (segments, 1)."""
+    (p0, d0, dd0), (p5, d5, dd5) = start, end
+    p1 = p0 + h * d0 / 5
+    p2 = p0 + 2 * h * d0 / 5 + h * h * dd0 / 20
+    p4 = p5 - h * d5 / 5
+    p3 = p5 - 2 * h * d5 / 5 + h * h * dd5 / 20
     return np.stack([p0, p1, p2, p3, p4, p5], axis=1)
 
 
 def _hermite_spline(jet: CurveJet, knots: Array) -> BSpline:
     f, d1, d2 = jet(knots)
-    segments = _hermite_poles(np.stack([f[:-1], f[1:]], axis=1), np.stack([d1[:-1], d1[1:]], axis=1),
-                              np.stack([d2[:-1], d2[1:]], axis=1), np.diff(knots)[:, None])
+    segments = _hermite_poles((f[:-1], d1[:-1], d2[:-1]), (f[1:], d1[1:], d2[1:]), np.diff(knots)[:, None])
     poles = np.vstack([segments[:, :5].reshape(-1, 2), f[-1:]])
     mults = (6,) + (5,) * (len(knots) - 2) + (6,)
     return BSpline(5, poles, knots.astype(float), mults)
