@@ -60,6 +60,26 @@ def test_agrees_with_the_occ_check_on_the_built_sketches(doc, name):
         assert a.play_mm == pytest.approx(b.play_mm, abs=0.1 * UM), (name, a, b)
 
 
+@pytest.mark.parametrize("name", ["default", "undercut 13/17", "addendum 1.2", "shifted 13/29", "40/400"])
+@pytest.mark.parametrize("steps", [24, 25])
+def test_a_one_pitch_cycle_mirrors_its_first_half_exactly(name, steps):
+    """A one-pitch cycle is computed on its first half and mirrored; a two-pitch
+    cycle is computed step by step: their first pitch must be the same mesh."""
+    d = gearwb.design_pair(**DESIGNS[name])
+    profiles = wheel_profile(d, d.pinion), wheel_profile(d, d.gear)
+    one = mesh_check_curves(d, *profiles, steps)
+    two = mesh_check_curves(d, *profiles, 2 * steps, cycle_pitches=2.0)
+    for a, b in zip(one.steps, two.steps[:steps]):
+        assert a.pinion_angle_deg == pytest.approx(b.pinion_angle_deg, abs=1e-12)
+        assert a.pairs_in_contact == b.pairs_in_contact, (name, a, b)
+        for field in ("clearance_mm", "play_mm", "overlap_depth_mm"):
+            assert getattr(a, field) == pytest.approx(getattr(b, field), abs=1e-9), (name, field, a, b)
+        assert a.drive_angle_rad == pytest.approx(b.drive_angle_rad, abs=1e-12), (name, a, b)
+    assert one.pinion_contact_span_mm == pytest.approx(two.pinion_contact_span_mm, abs=1e-9)
+    assert one.gear_contact_span_mm == pytest.approx(two.gear_contact_span_mm, abs=1e-9)
+    assert one.max_overlap_depth_mm == pytest.approx(two.max_overlap_depth_mm, abs=1e-9)
+
+
 def start_of_active_profile(d, wheel, mate):
     """Where the mate's tip meets the wheel's flank: the end of the path of contact,
     sqrt(rb^2 + (a_w sin a_w - sqrt(ra_mate^2 - rb_mate^2))^2)."""

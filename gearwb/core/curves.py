@@ -142,8 +142,13 @@ def distance_bounds(jet: CurveJet, a: Array, b: Array, samples: int) -> Array:
     """
     s = (np.arange(samples) + 0.5) / samples
     t = (a[:, None] + (b - a)[:, None] * s).ravel()
-    f, d1, d2 = jet(t)
-    poles = _hermite_poles(jet(a), jet(b), (b - a)[:, None])
+    # one evaluation of the jet for the samples and both ends: a call's cost is mostly numpy's overhead
+    jets = jet(np.concatenate([t, a, b]))
+    n, m = t.size, a.size
+    f, d1, d2 = (v[:n] for v in jets)
+    at_a = tuple(v[n:n + m] for v in jets)
+    at_b = tuple(v[n + m:] for v in jets)
+    poles = _hermite_poles(at_a, at_b, (b - a)[:, None])  # type: ignore[arg-type]
     e = np.einsum("si,kid->ksd", bernstein(5, s), poles).reshape(-1, 2) - f
     speed = np.linalg.norm(d1, axis=1)
     tangent = d1 / speed[:, None]

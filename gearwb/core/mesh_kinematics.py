@@ -80,13 +80,22 @@ def pinion_curves(profile: ToothProfile) -> np.ndarray:
 
 
 @dataclass(frozen=True)
+class _Touch:
+    """Per step, one way: the free turn of the gear until a flank touches, and
+    the tooth pairs that touch there."""
+    turn: np.ndarray          # rad (>= 0)
+    pairs: np.ndarray         # tooth pairs touching
+    pinion_rho: np.ndarray    # (steps, teeth): where each touching pair touches, from the pinion's centre
+    gear_rho: np.ndarray      # ... from the gear's centre (NaN: apart)
+
+    def rows(self, index: np.ndarray) -> "_Touch":
+        return _Touch(self.turn[index], self.pairs[index], self.pinion_rho[index], self.gear_rho[index])
+
+
+@dataclass(frozen=True)
 class _Gaps:
-    """Per step: the free turn each way, where it is decided, and any overlap."""
-    plus: np.ndarray          # gear turn counter-clockwise to touch, rad (>= 0)
-    minus: np.ndarray         # clockwise, rad (>= 0)
-    pairs_minus: np.ndarray   # tooth pairs touching at the clockwise touch
-    pinion_rho: np.ndarray    # where each touching pair touches, from the pinion's centre (NaN: apart)
-    gear_rho: np.ndarray      # ... from the gear's centre
+    plus: _Touch              # the gear turned counter-clockwise
+    minus: _Touch             # clockwise
     overlap_depth: np.ndarray  # mm, 0 where none
 
 
@@ -128,41 +137,66 @@ def _gaps(d: PairDesign, gear: ToothShape, curves: np.ndarray, pinion_angles: np
     depth = np.where(inside, np.maximum(flank_depth, root_depth), 0.0)
     lower, upper = np.where(inside, lower, OUTSIDE), np.where(inside, upper, OUTSIDE)
     lower, upper = _with_tip_crossings(lower, upper, rho, psi, d.gear.tip_radius, gear, pitch2)
-    plus_curve, _ = _refined_min(lower)                                 # (steps, teeth, curves)
-    minus_curve, sample = _refined_min(upper)
-    plus_tooth, minus_tooth = plus_curve.min(axis=2), minus_curve.min(axis=2)
-    plus, minus = plus_tooth.min(axis=1), minus_tooth.min(axis=1)
     tol = CONTACT_TOL_MM / d.gear.working_pitch_radius
-    touching = minus_tooth <= minus[:, None] + tol                      # (steps, teeth)
-    curve = np.argmin(minus_curve, axis=2)                              # where each pair is closest
+    return _Gaps(_touch(lower, rho, curves, tol, d.gear.tip_radius), _touch(upper, rho, curves, tol, d.gear.tip_radius),
+                 depth.reshape(len(pinion_angles), -1).max(axis=1))
+
+
+def _touch(room: np.ndarray, rho: np.ndarray, curves: np.ndarray, tol_rad: float, tip_radius: float) -> _Touch:
+    """The touch one way from the room (steps, teeth, curves, samples) each pinion
+    sample has that way; rho, its radius from the gear's centre."""
+    per_curve, sample = _refined_min(room)                              # (steps, teeth, curves)
+    per_tooth = per_curve.min(axis=2)
+    least = per_tooth.min(axis=1)
+    touching = per_tooth <= least[:, None] + tol_rad                    # (steps, teeth)
+    curve = np.argmin(per_curve, axis=2)                                # where each pair is closest
     at = np.take_along_axis(sample, curve[..., None], 2)[..., 0]
     steps, tooth = np.indices(curve.shape)
     pinion_rho = np.hypot(curves[curve, at, 0], curves[curve, at, 1])
-    gear_rho = np.minimum(rho[steps, tooth, curve, at], d.gear.tip_radius)  # a tip-corner touch
-    return _Gaps(np.maximum(plus, 0), np.maximum(minus, 0), touching.sum(axis=1),
-                 np.where(touching, pinion_rho, np.nan), np.where(touching, gear_rho, np.nan),
-                 depth.reshape(len(pinion_angles), -1).max(axis=1))
+    gear_rho = np.minimum(rho[steps, tooth, curve, at], tip_radius)    # a tip-corner touch
+    return _Touch(np.maximum(least, 0), touching.sum(axis=1), np.where(touching, pinion_rho, np.nan),
+                  np.where(touching, gear_rho, np.nan))
+
+
+def _mirrored(half: _Gaps, steps: int) -> _Gaps:
+    """A one-pitch cycle of ``steps`` steps from its first steps // 2 + 1 steps.
+    Both wheels' teeth are symmetric about their centre lines and the backlash is
+    split evenly, so the mesh at pinion angle -theta is the mirror image, in the
+    line of centres, of the mesh at theta: the gear's free turn one way there is
+    its free turn the other way here, and -theta is step steps - k of the cycle."""
+    k = np.arange(steps)
+    flip = k > steps // 2
+    source = np.where(flip, steps - k, k)
+
+    def way(same: _Touch, other: _Touch) -> _Touch:
+        a, b = same.rows(source), other.rows(source)
+        return _Touch(*(np.where(flip.reshape(-1, *[1] * (x.ndim - 1)), y, x)
+                        for x, y in ((a.turn, b.turn), (a.pairs, b.pairs), (a.pinion_rho, b.pinion_rho),
+                                     (a.gear_rho, b.gear_rho))))
+
+    return _Gaps(way(half.plus, half.minus), way(half.minus, half.plus), half.overlap_depth[source])
 
 
 def _with_tip_crossings(lower: np.ndarray, upper: np.ndarray, rho: np.ndarray, psi: np.ndarray,
                         tip_radius: float, gear: ToothShape, pitch2: float) -> tuple[np.ndarray, np.ndarray]:
     """Where a pinion curve crosses the gear's tip circle between two samples, the
-    gap there (the gear's tip corner) replaces the sample outside the circle."""
+    gap there (the gear's tip corner) replaces the sample outside the circle (in
+    place: the crossings are few, the arrays large)."""
     r0, r1 = rho[..., :-1], rho[..., 1:]
-    crosses = (r0 - tip_radius) * (r1 - tip_radius) < 0
-    if not crosses.any():
+    crossing = np.nonzero((r0 - tip_radius) * (r1 - tip_radius) < 0)   # (..., interval) indices
+    if not crossing[0].size:
         return lower, upper
-    f = np.where(crosses, (tip_radius - r0) / np.where(crosses, r1 - r0, 1.0), 0.0)
-    a0, a1 = psi[..., :-1], psi[..., 1:]
-    at = a0 + f * (np.mod(a1 - a0 + pitch2 / 2, pitch2) - pitch2 / 2)
+    before, after = r0[crossing], r1[crossing]
+    a0, a1 = psi[..., :-1][crossing], psi[..., 1:][crossing]
+    at = a0 + (tip_radius - before) / (after - before) * (np.mod(a1 - a0 + pitch2 / 2, pitch2) - pitch2 / 2)
     half = float(gear.half_angle(np.array([tip_radius]))[0])
-    outside_first = r0 > tip_radius
-    lo, up = lower.copy(), upper.copy()
-    for sl, pick in ((np.s_[..., :-1], outside_first), (np.s_[..., 1:], ~outside_first)):
-        mask = crosses & pick
-        lo[sl] = np.where(mask, at - half, lo[sl])
-        up[sl] = np.where(mask, pitch2 - half - at, up[sl])
-    return lo, up
+    outside_first = before > tip_radius
+    # a sample outside between two inside takes the crossing after it, as sample by sample
+    for pick, shift in ((outside_first, 0), (~outside_first, 1)):
+        where = (*(i[pick] for i in crossing[:-1]), crossing[-1][pick] + shift)
+        lower[where] = at[pick] - half
+        upper[where] = pitch2 - half - at[pick]
+    return lower, upper
 
 
 def mesh_check_curves(d: PairDesign, pinion: ToothProfile, gear: ToothProfile, steps: int = FINE_STEPS,
@@ -172,18 +206,23 @@ def mesh_check_curves(d: PairDesign, pinion: ToothProfile, gear: ToothProfile, s
     if steps < 2:
         raise ValueError(f"steps = {steps} is invalid; valid: at least 2")
     angles = 2 * math.pi / d.pinion.teeth * cycle_pitches * np.arange(steps) / steps
-    g = _gaps(d, tooth_shape(d.gear, gear), pinion_curves(pinion), angles)
+    shape, curves = tooth_shape(d.gear, gear), pinion_curves(pinion)
+    if cycle_pitches == 1.0:   # half the cycle, the other half its mirror image
+        g = _mirrored(_gaps(d, shape, curves, angles[:steps // 2 + 1]), steps)
+    else:
+        g = _gaps(d, shape, curves, angles)
     r_w2 = d.gear.working_pitch_radius
     overlapping = g.overlap_depth > OVERLAP_TOL_MM
-    play = np.where(overlapping, 0.0, (g.plus + g.minus) * r_w2)
+    plus, minus = g.plus.turn, g.minus.turn
+    play = np.where(overlapping, 0.0, (plus + minus) * r_w2)
     rows = tuple(MeshStep(math.degrees(a), float(min(p, m) * r_w2), float(j), float(-m), int(n),
                           float(o))
-                 for a, p, m, j, n, o in zip(angles, g.plus, g.minus, play, g.pairs_minus, g.overlap_depth))
+                 for a, p, m, j, n, o in zip(angles, plus, minus, play, g.minus.pairs, g.overlap_depth))
     return MeshCheck(rows, d.backlash, r_w2, tuple(int(i) for i in np.nonzero(overlapping)[0]),
                      0.0, float(g.overlap_depth.max()),
                      min(d.centre_distance - d.pinion.tip_radius - d.gear.root_radius,
                          d.centre_distance - d.gear.tip_radius - d.pinion.root_radius),
-                     _span(g.pinion_rho), _span(g.gear_rho))
+                     _span(g.minus.pinion_rho), _span(g.minus.gear_rho))
 
 
 def _span(radii: np.ndarray) -> tuple[float, float]:

@@ -172,18 +172,18 @@ def _fillet_jet(rack: RackCutter, to_tooth_frame: np.ndarray) -> CurveJet:
         dq = np.stack([-vc / (sb * sb) - rho * sb, rho * cb], axis=1)
         ddq = np.stack([2 * vc * cb / sb**3 - rho * cb, -rho * sb], axis=1)
         jq, jdq = q @ _J.T, dq @ _J.T
-        f = q
         d1 = dq - dphi[:, None] * jq
         d2 = ddq - ddphi[:, None] * jq - 2 * dphi[:, None] * jdq - (dphi**2)[:, None] * q
-        f, d1, d2 = (_rotate_rows(v, -phi) @ to_tooth_frame.T for v in (f, d1, d2))
+        f, d1, d2 = _rotate_rows(np.stack([q, d1, d2]), -phi) @ to_tooth_frame.T
         return f, d1, d2
 
     return jet
 
 
 def _rotate_rows(v: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """Each row of v (..., n, 2) turned by its angle (n)."""
     c, s = np.cos(angle), np.sin(angle)
-    return np.stack([c * v[:, 0] - s * v[:, 1], s * v[:, 0] + c * v[:, 1]], axis=1)
+    return np.stack([c * v[..., 0] - s * v[..., 1], s * v[..., 0] + c * v[..., 1]], axis=-1)
 
 
 def _fillet_meets_involute(fillet: CurveJet, beta_root: float, beta_flank: float, base_radius: float,
