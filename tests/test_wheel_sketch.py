@@ -22,9 +22,10 @@ def shaped(monkeypatch):
     names = []
     shape = wheel_sketch.outline_shape
 
-    def counted(sketch):
-        names.append(sketch.Name)
-        return shape(sketch)
+    def counted(curves):   # the sketch whose proxy holds these very curves
+        names.extend(o.Name for o in App.ActiveDocument.Objects
+                     if getattr(getattr(o, "Proxy", None), "_outline", None) is curves)
+        return shape(curves)
 
     monkeypatch.setattr(wheel_sketch, "outline_shape", counted)
     return names

@@ -60,16 +60,18 @@ def construction_circles(w: WheelDesign) -> list[Any]:
 
 def write_wheel_sketch(sketch: Any, d: PairDesign, w: WheelDesign,
                        profile: ToothProfile | None = None) -> ToothProfile:
-    """Replace the sketch's geometry by wheel ``w``'s outline, a tooth on +X, and
-    its construction circles. Every geometry is Block-constrained: it is
+    """Replace the sketch's geometry by wheel ``w``'s construction circles and
+    its outline, a tooth on +X. Every geometry is Block-constrained: it is
     generated, so the solver need not (and the user cannot) move it, and the
     sketch recomputes in milliseconds instead of seconds."""
     profile = profile or wheel_profile(d, w)
     outline = wheel_geometry(profile)
-    with generated_write(sketch):
+    with generated_write(sketch, outline):
         sketch.deleteAllGeometry()
-        sketch.addGeometry(outline, False)
+        # circles first: an addGeometry costs in proportion to what the sketch already
+        # holds (FreeCAD 1.1: 4 circles after a 400-tooth outline 8 ms, before it 0.1 ms)
         sketch.addGeometry(construction_circles(w), True)
+        sketch.addGeometry(outline, False)
         sketch.addConstraint(_blocks(range(len(outline) + 4)))
     return profile
 

@@ -6,7 +6,7 @@ from the solved geometry. For a generated outline the shape building is nearly
 all of it: 100 ms for a 400-tooth wheel on FreeCAD 0.20 and 290 ms on 1.1,
 where the solve of its Block-constrained geometry takes 21 ms (its wire
 joining grows with the square of the edges). So while the sketch holds only
-what the pair wrote, its recompute joins the geometry's edges itself, in
+what the pair wrote, its recompute joins the edges of the curves it wrote, in
 linear time: the same edges, the same closed wire. The Sketcher still solves
 it until it has found it fully constrained (the first time). Anything else --
 the user edited the sketch, attached it, an undo put geometry back, a file was
@@ -47,31 +47,33 @@ class WheelSketch(TypedProxy):
         # the Sketcher solves a generated sketch until it has found it fully constrained;
         # the pair writes nothing else, every geometry Block-constrained, which no solve moves
         if not getattr(obj, "FullyConstrained", False):
-            with _generated(self):
+            with _generated(self, self._outline):
                 if obj.solve() != 0:
                     return False
-        obj.Shape = outline_shape(obj)
+        obj.Shape = outline_shape(self._outline)
         self._shaped = True
         return True
 
 
 @contextmanager
-def _generated(proxy: WheelSketch) -> Iterator[None]:
-    """Changes made inside are gearwb's own: the sketch still holds only what the pair wrote."""
+def _generated(proxy: WheelSketch, outline: list[Any]) -> Iterator[None]:
+    """Changes made inside are gearwb's own: the sketch then holds only construction
+    circles and ``outline``, the curves written as its normal geometry."""
     proxy._writing = True
     try:
         yield
     finally:
         proxy._writing = False
-    proxy._generated = True
-    proxy._shaped = False
+    proxy._generated, proxy._shaped, proxy._outline = True, False, outline
 
 
-def outline_shape(sketch: Any) -> Any:
-    """The sketch's shape as the Sketcher makes it, from its normal (not
-    construction) geometry: one wire if the edges close into one, else a
-    compound of the wires; unplaced (FreeCAD places it by the sketch's Placement)."""
-    edges = [g.toShape() for i, g in enumerate(sketch.Geometry) if not sketch.getConstruction(i)]
+def outline_shape(curves: list[Any]) -> Any:
+    """The shape the Sketcher makes of a sketch whose normal (not construction)
+    geometry is ``curves``: one wire if the edges close into one, else a compound
+    of the wires; unplaced (FreeCAD places it by the sketch's Placement). The
+    curves are those the pair wrote, not read back: the sketch holds copies of
+    them, which a solve of Block-constrained geometry does not move."""
+    edges = [c.toShape() for c in curves]
     if not edges:
         return Part.Shape()
     wires = Part.Compound(edges).connectEdgesToWires(False, _JOIN_TOLERANCE_MM).Wires
@@ -85,12 +87,13 @@ def add_wheel_sketch(doc: Any, name: str) -> Any:
 
 
 @contextmanager
-def generated_write(sketch: Any) -> Iterator[None]:
-    """Write gearwb's geometry into ``sketch``: a wheel sketch then knows that it
-    holds only generated geometry (a plain sketch recomputes as any other)."""
+def generated_write(sketch: Any, outline: list[Any]) -> Iterator[None]:
+    """Write gearwb's geometry into ``sketch``, ``outline`` its normal geometry and
+    the rest construction: a wheel sketch then knows that it holds only generated
+    geometry (a plain sketch recomputes as any other)."""
     proxy = getattr(sketch, "Proxy", None)
     if isinstance(proxy, WheelSketch):
-        with _generated(proxy):
+        with _generated(proxy, outline):
             yield
     else:
         yield
