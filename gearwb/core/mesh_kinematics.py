@@ -120,6 +120,7 @@ def _refined_min(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def _gaps(d: PairDesign, gear: ToothShape, curves: np.ndarray, pinion_angles: np.ndarray) -> _Gaps:
     z1, z2 = d.pinion.teeth, d.gear.teeth
     pitch1, pitch2 = 2 * math.pi / z1, 2 * math.pi / z2
+    tip = d.gear.tip_radius
     reach = math.ceil(d.contact_ratio / 2 + 1)   # pitches from the pitch point that can touch
     teeth = np.arange(-reach, reach + 1)                                # pinion teeth by the mesh
     turn = pinion_angles[:, None] + teeth[None, :] * pitch1              # (steps, teeth)
@@ -127,25 +128,36 @@ def _gaps(d: PairDesign, gear: ToothShape, curves: np.ndarray, pinion_angles: np
     x, y = curves[None, None, ..., 0], curves[None, None, ..., 1]
     px, py = c * x - s * y - d.centre_distance, s * x + c * y            # from the gear's centre
     rho = np.hypot(px, py)                                              # (steps, teeth, curves, samples)
+    # only a curve with a sample inside the gear's tip circle can touch or overlap (about
+    # half of them): the rest is worked out on those alone, (curves entering, samples)
+    entering = np.nonzero((rho <= tip).any(axis=-1))
+    ex, ey, er = px[entering], py[entering], rho[entering]
     gear_angle = gear_turn_rad(z2) - pinion_angles * z1 / z2
-    psi = np.mod(np.arctan2(py, px) - gear_angle[:, None, None, None], pitch2)   # in the gear's space
-    half = gear.half_angle(rho)
-    inside = rho <= d.gear.tip_radius
+    psi = np.mod(np.arctan2(ey, ex) - gear_angle[entering[0], None], pitch2)   # in the gear's space
+    half = gear.half_angle(er)
+    inside = er <= tip
     lower, upper = psi - half, pitch2 - half - psi                      # room each way
-    flank_depth = np.maximum(-np.minimum(lower, upper), 0) * rho
-    root_depth = np.maximum(d.gear.root_radius - rho, 0)
-    depth = np.where(inside, np.maximum(flank_depth, root_depth), 0.0)
+    flank_depth = np.maximum(-np.minimum(lower, upper), 0) * er
+    root_depth = np.maximum(d.gear.root_radius - er, 0)
+    deepest = np.where(inside, np.maximum(flank_depth, root_depth), 0.0).max(axis=-1, initial=0.0)
+    depth = np.zeros(len(pinion_angles))
+    np.maximum.at(depth, entering[0], deepest)                          # each step's deepest overlap
     lower, upper = np.where(inside, lower, OUTSIDE), np.where(inside, upper, OUTSIDE)
-    lower, upper = _with_tip_crossings(lower, upper, rho, psi, d.gear.tip_radius, gear, pitch2)
+    lower, upper = _with_tip_crossings(lower, upper, er, psi, tip, gear, pitch2)
     tol = CONTACT_TOL_MM / d.gear.working_pitch_radius
-    return _Gaps(_touch(lower, rho, curves, tol, d.gear.tip_radius), _touch(upper, rho, curves, tol, d.gear.tip_radius),
-                 depth.reshape(len(pinion_angles), -1).max(axis=1))
+    ways = []
+    for room in (lower, upper):
+        least, at = np.full(rho.shape[:3], OUTSIDE), np.zeros(rho.shape[:3], dtype=int)
+        least[entering], at[entering] = _refined_min(room)
+        ways.append(_touch(least, at, rho, curves, tol, tip))
+    return _Gaps(ways[0], ways[1], depth)
 
 
-def _touch(room: np.ndarray, rho: np.ndarray, curves: np.ndarray, tol_rad: float, tip_radius: float) -> _Touch:
-    """The touch one way from the room (steps, teeth, curves, samples) each pinion
-    sample has that way; rho, its radius from the gear's centre."""
-    per_curve, sample = _refined_min(room)                              # (steps, teeth, curves)
+def _touch(per_curve: np.ndarray, sample: np.ndarray, rho: np.ndarray, curves: np.ndarray, tol_rad: float,
+           tip_radius: float) -> _Touch:
+    """The touch one way from each curve's least room that way and the sample
+    where it is (steps, teeth, curves); rho (steps, teeth, curves, samples), each
+    pinion sample's radius from the gear's centre."""
     per_tooth = per_curve.min(axis=2)
     least = per_tooth.min(axis=1)
     touching = per_tooth <= least[:, None] + tol_rad                    # (steps, teeth)
@@ -153,9 +165,8 @@ def _touch(room: np.ndarray, rho: np.ndarray, curves: np.ndarray, tol_rad: float
     at = np.take_along_axis(sample, curve[..., None], 2)[..., 0]
     steps, tooth = np.indices(curve.shape)
     pinion_rho = np.hypot(curves[curve, at, 0], curves[curve, at, 1])
-    gear_rho = np.minimum(rho[steps, tooth, curve, at], tip_radius)    # a tip-corner touch
     return _Touch(np.maximum(least, 0), touching.sum(axis=1), np.where(touching, pinion_rho, np.nan),
-                  np.where(touching, gear_rho, np.nan))
+                  np.where(touching, np.minimum(rho[steps, tooth, curve, at], tip_radius), np.nan))
 
 
 def _mirrored(half: _Gaps, steps: int) -> _Gaps:
