@@ -94,8 +94,8 @@ def bench_pair() -> list[tuple[str, str]]:
     """The pair's recompute after an edit, broken down by phase: in the pair
     (design, both profiles, both sketch writes, the rest: results and the live
     mesh check), each sketch's own recompute (the Sketcher's solve, gearwb's
-    join), each solid's (face and prism). Medians of 7 edits; then a FaceWidth
-    and a Placement edit."""
+    join), each solid's (face and prism). Medians of 7 edits; then a PinionTeeth
+    edit (the gear's outline kept), a FaceWidth and a Placement edit."""
     import FreeCAD as App
     from gearwb import design_pair, make_spur_gear_pair
     from gearwb.app.sketch import write_wheel_sketch
@@ -128,6 +128,7 @@ def bench_pair() -> list[tuple[str, str]]:
         part = {name: _median([times.get(name, 0.0) for _, times in runs])
                 for name in ("SpurGearPair", "PinionSketch", "GearSketch", "PinionSolid", "GearSolid")}
         rest = part["SpurGearPair"] - design - profiles - writes
+        pinion = _median([edit("PinionTeeth", z1 + 1 - k % 2)[0] for k in range(5)])   # the gear kept
         width = _median([edit("FaceWidth", 10.0 + k % 2)[0] for k in range(5)])
         move = _median([edit("Placement", App.Placement(App.Vector(k % 2, 0, 0), App.Rotation()))[0]
                         for k in range(5)])
@@ -144,7 +145,8 @@ def bench_pair() -> list[tuple[str, str]]:
                      f"{total * 1e3:.0f} ms = pair {ms['SpurGearPair']} (design {design * 1e3:.1f}, profiles "
                      f"{profiles * 1e3:.0f}, sketch writes {writes * 1e3:.0f}, results and mesh check "
                      f"{max(rest, 0) * 1e3:.0f}) + sketches {ms['PinionSketch']} + {ms['GearSketch']} + solids "
-                     f"{ms['PinionSolid']} + {ms['GearSolid']}; FaceWidth edit {width * 1e3:.0f} ms, "
+                     f"{ms['PinionSolid']} + {ms['GearSolid']}; PinionTeeth edit {pinion * 1e3:.0f} ms, "
+                     f"FaceWidth edit {width * 1e3:.0f} ms, "
                      f"Placement edit {move * 1e3:.0f} ms, PinionTorque edit {torque * 1e3:.1f} ms"))
         App.closeDocument(doc.Name)
     App.removeDocumentObserver(clock)

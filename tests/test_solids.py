@@ -66,7 +66,11 @@ def test_face_width_and_placement_edits_rewrite_no_outline(doc, monkeypatch):
     expected = App.Vector(3, 4, 5 + 17 / 2) + App.Rotation(App.Vector(0, 0, 1), 30).multVec(
         App.Vector(pair.CentreDistance.Value, 0, 0))
     assert (gear_centre - expected).Length < 1e-6
-    pair.GearTeeth = 42  # an outline input does rewrite it
+    pair.GearTeeth = 42  # an outline input rewrites the wheel it changes
+    doc.recompute()
+    assert written == ["GearSketch"] and up_to_date(doc)
+    written.clear()
+    pair.Module = 2.5    # ... and both where it changes both
     doc.recompute()
     assert written == ["PinionSketch", "GearSketch"] and up_to_date(doc)
 

@@ -109,10 +109,48 @@ def test_an_edit_that_rewrites_no_outline_leaves_the_sketches_as_they_are(doc, s
     moved = pair.GearSketch.Shape
     assert numbers(moved.Placement) == pytest.approx(numbers(pair.GearSketch.Placement), abs=1e-12)
     assert (moved.Vertexes[7].Point - pair.Placement.multVec(corner)).Length < 1e-9
-    # a teeth edit writes and shapes both sketches again
+    # a teeth edit writes and shapes the wheel it changes: the pinion's teeth leave the
+    # gear's outline as it was, which only moves to the new centre distance
+    gear, width = pair.GearSketch.Shape, pair.FaceWidth.Value
     pair.PinionTeeth = 20
     doc.recompute()
+    assert shaped == ["PinionSketch"] and up_to_date(doc)
+    assert pair.GearSketch.Shape.isPartner(gear) and not pair.GearSketch.Shape.isSame(gear)
+    centre = pair.Placement.multVec(App.Vector(pair.CentreDistance.Value, 0, width / 2))
+    assert (pair.GearSolid.Shape.CenterOfMass - centre).Length < 1e-6
+    shaped.clear()
+    pair.Module = 2.5
+    doc.recompute()
     assert shaped == ["PinionSketch", "GearSketch"] and up_to_date(doc)
+
+
+@pytest.mark.parametrize("inputs, rewritten", [
+    (dict(TargetCentreDistance=61.5), ["PinionSketch", "GearSketch"]),   # the shifts follow the teeth
+    # the same radii, but the backlash's thinning follows the working centre distance
+    (dict(PinionProfileShift=0.3, GearProfileShift=0.2), ["PinionSketch", "GearSketch"]),
+    (dict(), ["PinionSketch"]),
+])
+def test_a_pinion_teeth_edit_writes_the_gear_only_where_its_outline_changes(doc, shaped, inputs, rewritten):
+    pair = gearwb.make_spur_gear_pair(doc, **inputs)
+    shaped.clear()
+    pair.PinionTeeth = 21
+    doc.recompute()
+    assert shaped == rewritten and up_to_date(doc)
+    same_edges(pair.GearSketch.Shape, sketcher_copy(doc, pair.GearSketch))
+    # what it kept or wrote is the outline a new pair of these inputs has
+    same_edges(pair.GearSketch.Shape, gearwb.make_spur_gear_pair(doc, **dict(inputs, PinionTeeth=21)).GearSketch.Shape)
+
+
+def test_a_gear_sketch_the_user_edited_is_written_again_at_a_pinion_edit(doc, shaped):
+    pair = gearwb.make_spur_gear_pair(doc)
+    sketch = pair.GearSketch
+    sketch.addGeometry(Part.Circle(App.Vector(), App.Vector(0, 0, 1), 4.0), False)
+    doc.recompute()
+    shaped.clear()
+    pair.PinionTeeth = 21
+    doc.recompute()
+    assert shaped == ["PinionSketch", "GearSketch"] and up_to_date(doc)
+    assert len(sketch.Shape.Wires) == 1 and sketch.GeometryCount == 6 * 40 + 4
 
 
 def test_a_sketch_the_user_edited_is_the_sketchers_own(doc, shaped):
@@ -175,5 +213,5 @@ def test_a_sketch_made_without_a_proxy_is_adopted_at_the_next_write(doc, shaped)
     pair.PinionTeeth = 23
     doc.recompute()
     assert type(bare.Proxy) is wheel_sketch.WheelSketch and bare.GearWbType == "WheelSketch"
-    assert shaped == ["GearSketch", "OldSketch"] or shaped == ["OldSketch", "GearSketch"]
+    assert shaped == ["OldSketch"]   # the gear's outline is as it was
     assert bare.GeometryCount == 6 * 23 + 4 and up_to_date(doc)

@@ -52,10 +52,13 @@ def wheel_geometry(profile: ToothProfile) -> list[Any]:
     return out
 
 
+def construction_radii(w: WheelDesign) -> tuple[float, float, float, float]:
+    """Pitch, base, tip and root radius (mm): the sketch's construction circles."""
+    return (w.pitch_radius, w.base_radius, w.tip_radius, w.root_radius)
+
+
 def construction_circles(w: WheelDesign) -> list[Any]:
-    """Pitch, base, tip and root circles, in that order."""
-    return [Part.Circle(App.Vector(), _Z, r)
-            for r in (w.pitch_radius, w.base_radius, w.tip_radius, w.root_radius)]
+    return [Part.Circle(App.Vector(), _Z, r) for r in construction_radii(w)]
 
 
 def write_wheel_sketch(sketch: Any, d: PairDesign, w: WheelDesign,

@@ -99,6 +99,12 @@ def generated_write(sketch: Any, outline: list[Any]) -> Iterator[None]:
         yield
 
 
+def holds_only_generated(sketch: Any) -> bool:
+    """The sketch holds just what the pair last wrote into it, unedited since."""
+    proxy = getattr(sketch, "Proxy", None)
+    return isinstance(proxy, WheelSketch) and getattr(proxy, "_generated", False)
+
+
 def adopt_sketch(obj: Any) -> None:
     """Give a pair's Python sketch its proxy where it has none: gearwb 0.3 and 0.4
     made their sketches without one, and a file saved without gearwb holds a null one."""

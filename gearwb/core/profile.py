@@ -18,7 +18,7 @@ segments. The fillet, which takes most of the segments, is held to 10 nm.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 import numpy as np
 
 from .curves import MIRROR_X, Arc, BSpline, CurveJet, Fit, Segment, fit_quintic_hermite, rotation
@@ -66,6 +66,16 @@ class ToothProfile:
     involute_fit: Fit              # the upper involute as fitted, with its deviation
     form_radius: float             # where the involute starts (mm)
     undercut: bool                 # the fillet cuts into the involute
+
+
+def same_outline(a: ToothProfile, b: ToothProfile) -> bool:
+    """The two profiles build the very same outline: the same teeth and the same
+    curves, number for number."""
+    if a.teeth != b.teeth or len(a.segments) != len(b.segments):
+        return False
+    return all(type(x) is type(y) and all(np.array_equal(getattr(x, f.name), getattr(y, f.name))
+                                          for f in fields(x))
+               for x, y in zip(a.segments, b.segments))
 
 
 @dataclass(frozen=True)
