@@ -59,9 +59,9 @@ class BSpline:
 
 def bernstein(degree: int, s: Array) -> Array:
     """The Bernstein polynomials of ``degree`` at s in [0, 1]: (len(s), degree + 1)."""
-    i = np.arange(degree + 1)
-    binom = np.array([math.comb(degree, k) for k in i])
-    return binom * s[:, None] ** i * (1 - s[:, None]) ** (degree - i)
+    binom = np.array([math.comb(degree, k) for k in range(degree + 1)])
+    # powers by repeated products (np.vander), several times faster than float ** int arrays
+    return binom * np.vander(s, degree + 1, increasing=True) * np.vander(1 - s, degree + 1)
 
 
 @dataclass(frozen=True)
