@@ -19,6 +19,14 @@ from gearwb.app.quantities import plain
 from conftest import ROOT
 
 FIXTURES = os.path.join(ROOT, "tests", "fixtures")
+# The outline's fits since the fixtures were saved (the fillets 1 nm then, 10 nm now; the
+# involutes 0.1 nm): no point of an outline moved by more than this, so no solid's volume
+# by more than its outline's length times its width times this.
+OUTLINE_MOVE_MM = 1.1e-5
+
+
+def volume_tolerance(solid, pair):
+    return OUTLINE_MOVE_MM * solid.Base.Shape.Length * pair.FaceWidth.Value
 
 
 def test_020_document_opens_recomputes_and_agrees(App, tmp_path):
@@ -44,7 +52,7 @@ def test_020_document_opens_recomputes_and_agrees(App, tmp_path):
             assert now == (pytest.approx(value, rel=1e-12) if isinstance(value, float) else value), name
         assert list(pair.Findings) == saved_findings
         for solid, volume in zip((pair.PinionSolid, pair.GearSolid), measured["volumes"]):
-            assert solid.Shape.Volume == pytest.approx(volume, rel=1e-7)
+            assert solid.Shape.Volume == pytest.approx(volume, abs=volume_tolerance(solid, pair))
         for solid, centre in zip((pair.PinionSolid, pair.GearSolid), measured["centres"]):
             assert (solid.Shape.Solids[0].CenterOfMass - App.Vector(*centre)).Length < 1e-6
         # the fillets are fitted to 10 nm now (1 nm when the fixture was saved): each of the
@@ -95,7 +103,7 @@ def test_old_layout_document_opens_recomputes_edits_and_resaves(App, tmp_path, n
         doc.recompute()
         assert all(o.State == ["Up-to-date"] for o in doc.Objects), [(o.Name, o.State) for o in doc.Objects]
         for solid, volume in zip((pair.PinionSolid, pair.GearSolid), measured["volumes"]):
-            assert solid.Shape.Volume == pytest.approx(volume, rel=1e-7)
+            assert solid.Shape.Volume == pytest.approx(volume, abs=volume_tolerance(solid, pair))
         teeth = pair.GearTeeth
         pair.GearTeeth = teeth + 3
         doc.recompute()

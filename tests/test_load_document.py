@@ -57,7 +57,8 @@ def sketch_root(sketch):
 
 def test_root_section_measured_on_the_built_fillet(rated):
     """The 30 deg tangent point found on the sketch's own edge (FreeCAD's tangents, by
-    bisection): twice its height is s_Fn, its curvature radius rho_F."""
+    bisection): twice its height is s_Fn, its curvature radius rho_F (exactly: the
+    fillet has a knot there, where the spline is the trochoid to the second derivative)."""
     from gearwb.core.root_form import root_section, single_contact_radius
 
     d = gearwb.design_pair(PinionTorque=40, GearMaterial="ThroughHardenedSteel", FaceWidth=16)
@@ -79,7 +80,7 @@ def test_root_section_measured_on_the_built_fillet(rated):
         lo, hi = (mid, hi) if lean(mid) < 0 else (lo, mid)
     point = edge.valueAt((lo + hi) / 2)
     assert 2 * point.y == pytest.approx(section.chord, abs=SIZE_TOL_MM)
-    assert 1 / edge.curvatureAt((lo + hi) / 2) == pytest.approx(section.fillet_radius, rel=1e-4)
+    assert 1 / edge.curvatureAt((lo + hi) / 2) == pytest.approx(section.fillet_radius, rel=1e-9)
 
 
 def test_lewis_factor_measured_on_the_built_tooth(rated):

@@ -90,3 +90,45 @@ def test_tip_circle_inside_the_base_circle_cannot_be_built_and_says_why():
     assert math.isfinite(d.contact_ratio) and d.status == "Error"
     with pytest.raises(GearGeometryError, match="tip circle .* inside the base circle"):
         wheel_profile(d, d.pinion)
+
+
+@pytest.mark.parametrize("inputs", [{}, {"PinionTeeth": 40, "GearTeeth": 400}, {"PinionTeeth": 8},
+                                    {"Module": 5, "PressureAngle": 25, "PinionProfileShift": 0.4}])
+def test_the_fillet_fit_spreads_its_knots_fewer_than_halving_gives(inputs):
+    """Halving alone leaves segments 64 times under the tolerance; spread again by
+    the curve's need, the fit holds the same tolerance with fewer of them."""
+    from gearwb.core import curves
+    from gearwb.core.profile import FILLET_TOLERANCE_MM, generated_fillet
+
+    d = design_pair(**inputs)
+    for w in d.wheels:
+        f = generated_fillet(d, w)
+        halved, _ = curves._halved_knots(f.jet, f.beta_root, f.beta_form, FILLET_TOLERANCE_MM, 24, 4096)
+        fit = curves.fit_quintic_hermite(f.jet, f.beta_root, f.beta_form, FILLET_TOLERANCE_MM)
+        assert fit.segments <= len(halved) - 1 and fit.max_deviation_mm <= 0.9 * FILLET_TOLERANCE_MM
+        # bounded again on twice the samples: within the tolerance, the margin holding
+        knots = fit.spline.knots
+        assert curves.distance_bounds(f.jet, knots[:-1], knots[1:], 48).max() <= FILLET_TOLERANCE_MM
+    d = design_pair()
+    f = generated_fillet(d, d.pinion)
+    halved, _ = curves._halved_knots(f.jet, f.beta_root, f.beta_form, FILLET_TOLERANCE_MM, 24, 4096)
+    assert curves.fit_quintic_hermite(f.jet, f.beta_root, f.beta_form, FILLET_TOLERANCE_MM).segments \
+        < len(halved) - 1
+
+
+@pytest.mark.parametrize("inputs", [{}, {"PinionTeeth": 8}, {"PinionTeeth": 40, "GearTeeth": 400}])
+def test_the_fillet_has_a_knot_where_the_root_is_rated(inputs):
+    """At a knot the spline is the curve to the second derivative: at the fillet's
+    30 deg tangent point, the root rating's rho_F is the built fillet's curvature."""
+    from gearwb.core.root_form import critical_point
+
+    from gearwb.core.profile import generated_fillet
+
+    d = design_pair(**inputs)
+    for w in d.wheels:
+        upper_fillet = wheel_profile(d, w).segments[4]
+        point, rho = critical_point(generated_fillet(d, w))
+        assert isinstance(upper_fillet, BSpline)
+        knot_points = upper_fillet.evaluate(upper_fillet.knots)
+        nearest = knot_points[np.argmin(np.hypot(*(knot_points - point).T))]
+        assert np.hypot(*(nearest - point)) < 1e-12, w.name

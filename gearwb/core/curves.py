@@ -103,7 +103,8 @@ class Fit:
 
 
 def fit_quintic_hermite(jet: CurveJet, t0: float, t1: float, tolerance_mm: float,
-                        samples_per_segment: int = 24, max_segments: int = 4096) -> Fit:
+                        samples_per_segment: int = 24, max_segments: int = 4096,
+                        breaks: tuple[float, ...] = ()) -> Fit:
     """Approximate an analytic curve by quintic Hermite segments, as one B-spline.
 
     Each segment matches the curve's point, first and second derivative at both
@@ -111,12 +112,26 @@ def fit_quintic_hermite(jet: CurveJet, t0: float, t1: float, tolerance_mm: float
     A segment whose distance bound (``distance_bounds``, sampled at
     ``samples_per_segment`` parameters) exceeds ``tolerance_mm`` is halved, so
     segments are short only where the curve needs them; all the segments of a
-    halving are bounded at once.
+    halving are bounded at once. Halving overshoots (a segment just over the
+    tolerance becomes two 64 times under it), so the knots are then spread
+    again, fewer where they can be (``_spread_knots``). ``breaks``, parameters
+    inside (t0, t1), stay knots: there the spline is exact to the second derivative.
     """
+    ends = [t0, *sorted(t for t in breaks if t0 < t < t1), t1]
+    pieces = [_spread_knots(jet, *_halved_knots(jet, a, b, tolerance_mm, samples_per_segment, max_segments),
+                            tolerance_mm, samples_per_segment) for a, b in zip(ends[:-1], ends[1:])]
+    knots = np.concatenate([pieces[0][0]] + [k[1:] for k, _ in pieces[1:]])
+    bounds = np.concatenate([b for _, b in pieces])
+    return Fit(_hermite_spline(jet, knots), float(bounds.max()), len(knots) - 1)
+
+
+def _halved_knots(jet: CurveJet, t0: float, t1: float, tolerance_mm: float, samples: int,
+                  max_segments: int) -> tuple[Array, Array]:
+    """Knots from halving every segment over the tolerance, and each segment's bound."""
     done, bounds_done = [np.array([])], [np.array([])]
     a, b = np.array([t0], dtype=float), np.array([t1], dtype=float)
     while a.size:
-        bounds = distance_bounds(jet, a, b, samples_per_segment)
+        bounds = distance_bounds(jet, a, b, samples)
         ok = bounds <= tolerance_mm
         if sum(map(len, done)) + 2 * int((~ok).sum()) + int(ok.sum()) > max_segments:
             ok[:] = True
@@ -124,9 +139,32 @@ def fit_quintic_hermite(jet: CurveJet, t0: float, t1: float, tolerance_mm: float
         bounds_done.append(bounds[ok])
         mid = (a[~ok] + b[~ok]) / 2
         a, b = np.concatenate([a[~ok], mid]), np.concatenate([mid, b[~ok]])
-    starts = np.concatenate(done)
-    knots = np.append(np.sort(starts), t1)
-    return Fit(_hermite_spline(jet, knots), float(np.concatenate(bounds_done).max()), len(starts))
+    starts, bounds = np.concatenate(done), np.concatenate(bounds_done)
+    order = np.argsort(starts)
+    return np.append(starts[order], t1), bounds[order]
+
+
+def _spread_knots(jet: CurveJet, knots: Array, bounds: Array, tolerance_mm: float,
+                  samples: int) -> tuple[Array, Array]:
+    """Fewer segments, where they hold the tolerance: a segment's bound b grows as
+    h^6, so the curve needs (b / tolerance)^(1/6) segments of the tolerance
+    where it has one of length h; n knots spread evenly over that need, for the
+    least n whose every segment is within the tolerance less a margin, else the
+    knots as given. The margin covers what the samples miss between them: a
+    segment's error peaks near its middle, between two samples (measured on the
+    built edges: up to 0.4 % over the sampled bound)."""
+    target = tolerance_mm * (1 - _SPREAD_MARGIN)
+    need = np.concatenate([[0.0], np.cumsum(np.maximum(bounds / target, 1e-12) ** (1 / 6))])
+    for n in range(max(1, math.ceil(need[-1])), len(bounds)):
+        spread = np.interp(np.linspace(0.0, need[-1], n + 1), need, knots)
+        spread[0], spread[-1] = knots[0], knots[-1]
+        spread_bounds = distance_bounds(jet, spread[:-1], spread[1:], samples)
+        if (spread_bounds <= target).all():
+            return spread, spread_bounds
+    return knots, bounds
+
+
+_SPREAD_MARGIN = 0.1
 
 
 def distance_bounds(jet: CurveJet, a: Array, b: Array, samples: int) -> Array:

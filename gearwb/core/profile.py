@@ -24,9 +24,11 @@ import numpy as np
 from .curves import MIRROR_X, Arc, BSpline, CurveJet, Fit, Segment, fit_quintic_hermite, rotation
 from .model import PairDesign, WheelDesign
 from .errors import GearGeometryError
+from .grid_search import first_crossing
 from .involute import inv
 
 INVOLUTE_TOLERANCE_MM = 1e-7   # as a distance from the exact curve
+CRITICAL_TANGENT_ANGLE = math.pi / 6   # ISO 6336-3's root section, external gears
 FILLET_TOLERANCE_MM = 1e-5
 _J = np.array([[0.0, -1.0], [1.0, 0.0]])  # a quarter turn
 
@@ -87,6 +89,7 @@ class GeneratedFillet:
     beta_root: float
     beta_form: float
     undercut: bool                 # the fillet cuts into the involute
+    beta_critical: float           # its 30 deg tangent point, where ISO 6336-3 rates the root
 
 
 def generated_fillet(d: PairDesign, w: WheelDesign) -> GeneratedFillet:
@@ -102,7 +105,17 @@ def generated_fillet(d: PairDesign, w: WheelDesign) -> GeneratedFillet:
     if undercut:
         beta_flank = _fillet_meets_involute(fillet, beta_root, beta_flank, w.base_radius,
                                             w.base_point_angle, w.name)
-    return GeneratedFillet(fillet, beta_root, beta_flank, undercut)
+    return GeneratedFillet(fillet, beta_root, beta_flank, undercut, _critical_parameter(fillet, beta_root, beta_flank))
+
+
+def _critical_parameter(fillet: CurveJet, beta_root: float, beta_form: float) -> float:
+    """Where the fillet's tangent (from the root outwards) leans CRITICAL_TANGENT_ANGLE
+    to the tooth's centre line."""
+    def lean(beta: np.ndarray) -> np.ndarray:
+        tangent = fillet(beta)[1]
+        return np.arctan2(tangent[:, 1], tangent[:, 0]) + CRITICAL_TANGENT_ANGLE
+
+    return first_crossing(lean, beta_root, beta_form)
 
 
 def wheel_profile(d: PairDesign, w: WheelDesign) -> ToothProfile:
@@ -124,7 +137,9 @@ def wheel_profile(d: PairDesign, w: WheelDesign) -> ToothProfile:
     t_form = _roll_angle(form_radius, w.base_radius)
     t_tip = _roll_angle(w.tip_radius, w.base_radius)
     inv_fit = fit_quintic_hermite(involute, t_form, t_tip, INVOLUTE_TOLERANCE_MM)
-    fil_fit = fit_quintic_hermite(fillet, beta_root, beta_flank, FILLET_TOLERANCE_MM)
+    # a knot where the root is rated: there the built fillet's curvature is the trochoid's
+    fil_fit = fit_quintic_hermite(fillet, beta_root, beta_flank, FILLET_TOLERANCE_MM,
+                                  breaks=(generated.beta_critical,))
     upper_involute = _pin_start(inv_fit.spline, form_point).reversed()  # tip -> form
     upper_fillet = _pin_start(fil_fit.spline.reversed(), form_point)   # form -> root
     _check_fillet_in_tooth(upper_fillet, w)

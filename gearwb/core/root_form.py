@@ -10,62 +10,24 @@ in mm, angles in radians.
 from __future__ import annotations
 
 import math
-from typing import Callable
 
 import numpy as np
 
 from .errors import GearGeometryError
+from .grid_search import least_value
 from .involute import inv
 from .load_result import RootSection
 from .model import PairDesign, WheelDesign
 from .profile import GeneratedFillet, generated_fillet
 
-CRITICAL_TANGENT_ANGLE = math.pi / 6   # ISO 6336-3, external gears
-_GRID = 129         # points a refining round: the bracket shrinks 64-fold
-_ROUNDS = 6         # a crossing to 64^-6 = 1.5e-11 of the fillet's parameter range
-_MIN_ROUNDS = 4     # a minimum: its value is flat there, 64^-8 of it is below 1e-14
-
 
 def critical_point(fillet: GeneratedFillet) -> tuple[np.ndarray, float]:
     """The point of the upper fillet whose tangent leans 30 deg to the centre line,
     and the fillet's radius of curvature there (mm)."""
-    def lean(beta: np.ndarray) -> np.ndarray:
-        # direction root -> form: from across the space to nearly along +X
-        tangent = fillet.jet(beta)[1]
-        return np.arctan2(tangent[:, 1], tangent[:, 0]) + CRITICAL_TANGENT_ANGLE
-
-    beta = _first_crossing(lean, fillet.beta_root, fillet.beta_form)
-    p, d1, d2 = (v[0] for v in fillet.jet(np.array([beta])))
+    p, d1, d2 = (v[0] for v in fillet.jet(np.array([fillet.beta_critical])))
     speed = float(np.hypot(*d1))
     curvature = abs(float(d1[0] * d2[1] - d1[1] * d2[0])) / speed**3
     return p, 1 / curvature
-
-
-def _first_crossing(f: Callable[[np.ndarray], np.ndarray], lo: float, hi: float) -> float:
-    """Where the increasing ``f`` crosses zero on [lo, hi], to 1.5e-11 of the interval
-    (a nearer end where it does not), by refining a grid: one vectorized call a round."""
-    for _ in range(_ROUNDS):
-        grid = np.linspace(lo, hi, _GRID)
-        above = np.nonzero(f(grid) >= 0)[0]
-        if len(above) == 0:
-            return hi
-        j = int(above[0])
-        if j == 0:
-            return lo
-        lo, hi = grid[j - 1], grid[j]
-    return (lo + hi) / 2
-
-
-def _least(f: Callable[[np.ndarray], np.ndarray], lo: float, hi: float) -> float:
-    """The least value of ``f`` on [lo, hi] (one minimum near the grid's best), by refining a grid."""
-    best = math.inf
-    for _ in range(_MIN_ROUNDS):
-        grid = np.linspace(lo, hi, _GRID)
-        values = f(grid)
-        j = int(np.argmin(values))
-        best = min(best, float(values[j]))
-        lo, hi = grid[max(j - 1, 0)], grid[min(j + 1, _GRID - 1)]
-    return best
 
 
 def load_line_crossing(w: WheelDesign, load_radius: float) -> tuple[float, float]:
@@ -127,10 +89,10 @@ def lewis_factor(d: PairDesign, w: WheelDesign, fillet: GeneratedFillet | None =
         return _parabola_parameter(np.stack([radius * np.cos(angle), radius * np.sin(angle)], axis=1), vertex)
 
     form_radius = float(np.hypot(*root.jet(np.array([root.beta_form]))[0][0]))
-    k = _least(on_fillet, root.beta_root, root.beta_form)
+    k = least_value(on_fillet, root.beta_root, root.beta_form)
     low = max(w.base_radius, form_radius)
     if low < min(vertex, w.tip_radius):
-        k = min(k, _least(on_flank, low, min(vertex, w.tip_radius)))
+        k = min(k, least_value(on_flank, low, min(vertex, w.tip_radius)))
     return 2 * k / (3 * d.inputs.module_mm)
 
 
