@@ -103,7 +103,7 @@ def test_the_fillet_fit_spreads_its_knots_fewer_than_halving_gives(inputs):
     d = design_pair(**inputs)
     for w in d.wheels:
         f = generated_fillet(d, w)
-        halved, _ = curves._halved_knots(f.jet, f.beta_root, f.beta_form, FILLET_TOLERANCE_MM, 24, 4096)
+        halved, _ = curves._halved_knots(f.jet, np.array([f.beta_root, f.beta_form]), FILLET_TOLERANCE_MM, 24, 4096)
         fit = curves.fit_quintic_hermite(f.jet, f.beta_root, f.beta_form, FILLET_TOLERANCE_MM)
         assert fit.segments <= len(halved) - 1 and fit.max_deviation_mm <= 0.9 * FILLET_TOLERANCE_MM
         # bounded again on twice the samples: within the tolerance, the margin holding
@@ -111,7 +111,7 @@ def test_the_fillet_fit_spreads_its_knots_fewer_than_halving_gives(inputs):
         assert curves.distance_bounds(f.jet, knots[:-1], knots[1:], 48).max() <= FILLET_TOLERANCE_MM
     d = design_pair()
     f = generated_fillet(d, d.pinion)
-    halved, _ = curves._halved_knots(f.jet, f.beta_root, f.beta_form, FILLET_TOLERANCE_MM, 24, 4096)
+    halved, _ = curves._halved_knots(f.jet, np.array([f.beta_root, f.beta_form]), FILLET_TOLERANCE_MM, 24, 4096)
     assert curves.fit_quintic_hermite(f.jet, f.beta_root, f.beta_form, FILLET_TOLERANCE_MM).segments \
         < len(halved) - 1
 

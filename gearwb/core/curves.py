@@ -117,19 +117,20 @@ def fit_quintic_hermite(jet: CurveJet, t0: float, t1: float, tolerance_mm: float
     again, fewer where they can be (``_spread_knots``). ``breaks``, parameters
     inside (t0, t1), stay knots: there the spline is exact to the second derivative.
     """
-    ends = [t0, *sorted(t for t in breaks if t0 < t < t1), t1]
-    pieces = [_spread_knots(jet, *_halved_knots(jet, a, b, tolerance_mm, samples_per_segment, max_segments),
-                            tolerance_mm, samples_per_segment) for a, b in zip(ends[:-1], ends[1:])]
-    knots = np.concatenate([pieces[0][0]] + [k[1:] for k, _ in pieces[1:]])
-    bounds = np.concatenate([b for _, b in pieces])
+    ends = np.array([t0, *sorted(t for t in breaks if t0 < t < t1), t1], dtype=float)
+    knots, bounds = _halved_knots(jet, ends, tolerance_mm, samples_per_segment, max_segments)
+    knots, bounds = _spread_knots(jet, knots, bounds, ends, tolerance_mm, samples_per_segment)
     return Fit(_hermite_spline(jet, knots), float(bounds.max()), len(knots) - 1)
 
 
-def _halved_knots(jet: CurveJet, t0: float, t1: float, tolerance_mm: float, samples: int,
+def _halved_knots(jet: CurveJet, ends: Array, tolerance_mm: float, samples: int,
                   max_segments: int) -> tuple[Array, Array]:
-    """Knots from halving every segment over the tolerance, and each segment's bound."""
+    """Knots from halving, from the segments between ``ends`` on, every segment over
+    the tolerance; and each segment's bound."""
     done, bounds_done = [np.array([])], [np.array([])]
-    a, b = np.array([t0], dtype=float), np.array([t1], dtype=float)
+    # a few segments a piece to start with: the spreading that follows needs only their bounds
+    starts = (ends[:-1, None] + np.diff(ends)[:, None] * np.arange(_FIRST_SEGMENTS) / _FIRST_SEGMENTS).ravel()
+    a, b = starts, np.append(starts[1:], ends[-1])
     while a.size:
         bounds = distance_bounds(jet, a, b, samples)
         ok = bounds <= tolerance_mm
@@ -141,30 +142,58 @@ def _halved_knots(jet: CurveJet, t0: float, t1: float, tolerance_mm: float, samp
         a, b = np.concatenate([a[~ok], mid]), np.concatenate([mid, b[~ok]])
     starts, bounds = np.concatenate(done), np.concatenate(bounds_done)
     order = np.argsort(starts)
-    return np.append(starts[order], t1), bounds[order]
+    return np.append(starts[order], ends[-1]), bounds[order]
 
 
-def _spread_knots(jet: CurveJet, knots: Array, bounds: Array, tolerance_mm: float,
+def _spread_knots(jet: CurveJet, knots: Array, bounds: Array, ends: Array, tolerance_mm: float,
                   samples: int) -> tuple[Array, Array]:
     """Fewer segments, where they hold the tolerance: a segment's bound b grows as
     h^6, so the curve needs (b / tolerance)^(1/6) segments of the tolerance
     where it has one of length h; n knots spread evenly over that need, for the
     least n whose every segment is within the tolerance less a margin, else the
-    knots as given. The margin covers what the samples miss between them: a
-    segment's error peaks near its middle, between two samples (measured on the
-    built edges: up to 0.4 % over the sampled bound)."""
+    knots as given; each piece between ``ends`` on its own (they stay knots), the
+    pieces' trials bounded at once. The margin covers what the samples miss
+    between them: a segment's error peaks near its middle, between two samples
+    (measured on the built edges: up to 0.4 % over the sampled bound)."""
     target = tolerance_mm * (1 - _SPREAD_MARGIN)
-    need = np.concatenate([[0.0], np.cumsum(np.maximum(bounds / target, 1e-12) ** (1 / 6))])
-    for n in range(max(1, math.ceil(need[-1])), len(bounds)):
-        spread = np.interp(np.linspace(0.0, need[-1], n + 1), need, knots)
-        spread[0], spread[-1] = knots[0], knots[-1]
-        spread_bounds = distance_bounds(jet, spread[:-1], spread[1:], samples)
-        if (spread_bounds <= target).all():
-            return spread, spread_bounds
-    return knots, bounds
+    cut = np.searchsorted(knots, ends)
+    pieces = []
+    for i0, i1 in zip(cut[:-1], cut[1:]):
+        need = np.concatenate([[0.0], np.cumsum(np.maximum(bounds[i0:i1] / target, 1e-12) ** (1 / 6))])
+        pieces.append(_Piece(knots[i0:i1 + 1], bounds[i0:i1], need, max(1, math.ceil(need[-1]))))
+    pending = [p for p in pieces if p.count < len(p.bounds)]
+    while pending:
+        trials = [p.spread() for p in pending]
+        found = distance_bounds(jet, np.concatenate([t[:-1] for t in trials]),
+                                np.concatenate([t[1:] for t in trials]), samples)
+        found_each = np.split(found, np.cumsum([len(t) - 1 for t in trials])[:-1])
+        for p, trial, trial_bounds in zip(pending, trials, found_each):
+            if (trial_bounds <= target).all():
+                p.knots, p.bounds = trial, trial_bounds
+                p.count = len(p.bounds)   # done
+            else:
+                p.count += 1
+        pending = [p for p in pending if p.count < len(p.bounds)]
+    return (np.concatenate([pieces[0].knots] + [p.knots[1:] for p in pieces[1:]]),
+            np.concatenate([p.bounds for p in pieces]))
+
+
+@dataclass
+class _Piece:
+    """A piece of the curve between two fixed knots, as its spreading stands."""
+    knots: Array
+    bounds: Array
+    need: Array        # the segments it needs, accumulated knot by knot
+    count: int         # the segments to try next
+
+    def spread(self) -> Array:
+        knots = np.interp(np.linspace(0.0, self.need[-1], self.count + 1), self.need, self.knots)
+        knots[0], knots[-1] = self.knots[0], self.knots[-1]
+        return knots
 
 
 _SPREAD_MARGIN = 0.1
+_FIRST_SEGMENTS = 4
 
 
 def distance_bounds(jet: CurveJet, a: Array, b: Array, samples: int) -> Array:

@@ -12,10 +12,10 @@ _ROUNDS = 6         # a crossing to 64^-6 = 1.5e-11 of the interval searched
 _MIN_ROUNDS = 4     # a minimum: its value is flat there, 64^-8 of it is below 1e-14
 
 
-def first_crossing(f: Callable[[np.ndarray], np.ndarray], lo: float, hi: float) -> float:
-    """Where the increasing ``f`` crosses zero on [lo, hi], to 1.5e-11 of the interval
+def first_crossing(f: Callable[[np.ndarray], np.ndarray], lo: float, hi: float, rounds: int = _ROUNDS) -> float:
+    """Where the increasing ``f`` crosses zero on [lo, hi], to 64^-rounds of the interval
     (a nearer end where it does not), by refining a grid: one vectorized call a round."""
-    for _ in range(_ROUNDS):
+    for _ in range(rounds):
         grid = np.linspace(lo, hi, _GRID)
         above = np.nonzero(f(grid) >= 0)[0]
         if len(above) == 0:

@@ -110,12 +110,23 @@ def generated_fillet(d: PairDesign, w: WheelDesign) -> GeneratedFillet:
 
 def _critical_parameter(fillet: CurveJet, beta_root: float, beta_form: float) -> float:
     """Where the fillet's tangent (from the root outwards) leans CRITICAL_TANGENT_ANGLE
-    to the tooth's centre line."""
+    to the tooth's centre line: bracketed on a grid to 64^-2 of the fillet, then
+    Newton's steps, the lean's rate being the tangent's turning (d1 x d2) / |d1|^2."""
     def lean(beta: np.ndarray) -> np.ndarray:
         tangent = fillet(beta)[1]
         return np.arctan2(tangent[:, 1], tangent[:, 0]) + CRITICAL_TANGENT_ANGLE
 
-    return first_crossing(lean, beta_root, beta_form)
+    beta = first_crossing(lean, beta_root, beta_form, rounds=2)
+    if beta in (beta_root, beta_form):   # no crossing inside
+        return beta
+    for _ in range(_NEWTON_STEPS):
+        _, d1, d2 = (v[0] for v in fillet(np.array([beta])))
+        turning = float(d1[0] * d2[1] - d1[1] * d2[0]) / float(d1 @ d1)
+        beta -= (math.atan2(d1[1], d1[0]) + CRITICAL_TANGENT_ANGLE) / turning
+    return beta
+
+
+_NEWTON_STEPS = 2   # from 64^-2 of the fillet's range: 1e-7, then below 1e-14
 
 
 def wheel_profile(d: PairDesign, w: WheelDesign) -> ToothProfile:
