@@ -11,7 +11,8 @@ sampled on every curve that can enter the gear, refined by a parabola through
 the three samples about the least one, with the outline's exact crossings of
 the gear's tip circle (where the gear's tip corner touches) added. A pinion
 point inside a gear tooth is an overlap; its angular depth times its radius is
-the overlap's depth. Lengths in mm, angles in radians.
+the overlap's depth. A one-pitch cycle is worked out on its first half and
+mirrored (``_mirrored``). Lengths in mm, angles in radians.
 """
 from __future__ import annotations
 
@@ -30,8 +31,8 @@ from .profile import ToothProfile
 # 128 samples a curve keep the play within 12 nm of the exact value on every design
 # tried (64: 230 nm, 512: 0.3 nm); the parabolic refinement does the rest
 SAMPLES_PER_CURVE = 128
-LIVE_STEPS = 24              # on every recompute: 6-8 ms
-FINE_STEPS = 240             # the Check mesh command: about 80 ms
+LIVE_STEPS = 24              # on every recompute: about 4 ms
+FINE_STEPS = 240             # the Check mesh command: about 45 ms
 FILLET_TABLE = 2001          # samples of the gear's fillet, polar angle against radius
 CONTACT_TOL_MM = 1e-4        # a tooth pair this close (on the working pitch circle) touches
 OVERLAP_TOL_MM = 1e-6        # deeper than this is an overlap: the involutes are fitted within 0.1 nm

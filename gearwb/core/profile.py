@@ -8,9 +8,11 @@ How the outline stays exact: the involute and the fillet are each a degree-5
 B-spline made of quintic Hermite segments in its own parameter (point, first
 and second derivative exact at every knot); a segment is halved until its
 distance from the curve, bounded geometrically from 24 samples (``curves.
-distance_bounds``), is under the curve's tolerance. The error of such a segment
-falls as h^6, so sampling between the knots sees it; the tests measure the
-built FreeCAD edges against the exact curves again, independently.
+distance_bounds``), is under the curve's tolerance, and the knots are then
+spread again by what the curve needs, each segment a tenth under it. The error
+of such a segment falls as h^6, so sampling between the knots sees it; the tests
+measure the built FreeCAD edges against the exact curves again, independently.
+The fillet keeps a knot at its 30 deg tangent point, where the root is rated.
 The involute is held to 0.1 nm: it is what the shop measures (thickness, span,
 pins) and what the mesh check finds overlaps on, and it needs only one to three
 segments. The fillet, which takes most of the segments, is held to 10 nm.
