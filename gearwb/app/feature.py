@@ -22,15 +22,15 @@ from ..core.inputs import GearPairInputs
 from ..core.mesh_kinematics import LIVE_STEPS, mesh_check_curves
 from ..core.model import PairDesign
 from ..core.placement import gear_turn_rad
-from ..core.profile import ToothProfile, same_outline, wheel_profile
+from ..core.profile import ToothProfile, wheel_profile
 from ..core.result_schema import (LOAD_RESULTS, RESULTS, WHEELS, load_result_values, mesh_result_values,
                                   result_values)
 from .children import CHILDREN, attach_children, is_child, sync_solids
 from .drawing import SHEET_MARK, gear_data_sheets, write_gear_data
 from .proxy_state import TypedProxy
 from .quantities import plain, to_internal
-from .sketch import construction_radii, write_wheel_sketch
-from .wheel_sketch import adopt_sketch, holds_only_generated
+from .sketch import holds_wheel, write_wheel_sketch
+from .wheel_sketch import adopt_sketch
 
 TYPE_ID = "SpurGearPair"
 # the codes of an error that leaves the last good geometry in place: nothing is current
@@ -124,20 +124,13 @@ class SpurGearPair(TypedProxy):
     def _write_sketches(self, obj: Any, d: PairDesign, profiles: list[ToothProfile]) -> None:
         """Write each wheel's sketch, but for a wheel the edit left as it was (the gear,
         when the pinion's teeth change) whose sketch still holds what was written."""
-        if not hasattr(self, "_written"):   # a proxy restored from a file starts empty
-            self._written: dict[str, tuple[ToothProfile, tuple[float, ...]]] = {}
-        written = self._written
         for w, wheel, profile in zip(WHEELS, d.wheels, profiles):
             sketch = getattr(obj, f"{w}Sketch")
             if sketch is None:  # children are made outside a recompute (attach_children)
                 continue
             adopt_sketch(sketch)
-            last = written.get(w)
-            if last is not None and holds_only_generated(sketch) and last[1] == construction_radii(wheel) \
-                    and same_outline(last[0], profile):
-                continue
-            write_wheel_sketch(sketch, d, wheel, profile)
-            written[w] = (profile, construction_radii(wheel))
+            if not holds_wheel(sketch, wheel, profile):
+                write_wheel_sketch(sketch, d, wheel, profile)
 
     def _place_sketches(self, obj: Any, placements: tuple[Any, Any]) -> None:
         """Move the sketches where a placement changed; compared as exact numbers

@@ -12,8 +12,8 @@ import Sketcher
 
 from ..core.curves import Arc, Segment
 from ..core.model import PairDesign, WheelDesign
-from ..core.profile import ToothProfile, wheel_profile
-from .wheel_sketch import generated_write
+from ..core.profile import ToothProfile, same_outline, wheel_profile
+from .wheel_sketch import generated_write, written_source
 
 _Z = App.Vector(0, 0, 1)
 # The core's splines are quintic Hermite segments, one Bezier each (interior knots
@@ -69,7 +69,7 @@ def write_wheel_sketch(sketch: Any, d: PairDesign, w: WheelDesign,
     sketch recomputes in milliseconds instead of seconds."""
     profile = profile or wheel_profile(d, w)
     outline = wheel_geometry(profile)
-    with generated_write(sketch, outline):
+    with generated_write(sketch, outline, (profile, construction_radii(w))):
         sketch.deleteAllGeometry()
         # circles first: an addGeometry costs in proportion to what the sketch already
         # holds (FreeCAD 1.1: 4 circles after a 400-tooth outline 8 ms, before it 0.1 ms)
@@ -77,6 +77,13 @@ def write_wheel_sketch(sketch: Any, d: PairDesign, w: WheelDesign,
         sketch.addGeometry(outline, False)
         sketch.addConstraint(_blocks(range(len(outline) + 4)))
     return profile
+
+
+def holds_wheel(sketch: Any, w: WheelDesign, profile: ToothProfile) -> bool:
+    """The sketch holds, unedited, what ``write_wheel_sketch`` wrote for wheel ``w``
+    of this very outline: writing it again would change nothing."""
+    source = written_source(sketch)
+    return source is not None and source[1] == construction_radii(w) and same_outline(source[0], profile)
 
 
 def _blocks(indices: Iterable[int]) -> list[Any]:

@@ -47,7 +47,7 @@ class WheelSketch(TypedProxy):
         # the Sketcher solves a generated sketch until it has found it fully constrained;
         # the pair writes nothing else, every geometry Block-constrained, which no solve moves
         if not getattr(obj, "FullyConstrained", False):
-            with _generated(self, self._outline):
+            with _generated(self, self._outline, self._source):
                 if obj.solve() != 0:
                     return False
         obj.Shape = outline_shape(self._outline)
@@ -56,15 +56,16 @@ class WheelSketch(TypedProxy):
 
 
 @contextmanager
-def _generated(proxy: WheelSketch, outline: list[Any]) -> Iterator[None]:
+def _generated(proxy: WheelSketch, outline: list[Any], source: Any) -> Iterator[None]:
     """Changes made inside are gearwb's own: the sketch then holds only construction
-    circles and ``outline``, the curves written as its normal geometry."""
+    circles and ``outline``, the curves written as its normal geometry, made from
+    ``source`` (what the writer will compare, see ``written_source``)."""
     proxy._writing = True
     try:
         yield
     finally:
         proxy._writing = False
-    proxy._generated, proxy._shaped, proxy._outline = True, False, outline
+    proxy._generated, proxy._shaped, proxy._outline, proxy._source = True, False, outline, source
 
 
 def outline_shape(curves: list[Any]) -> Any:
@@ -87,22 +88,25 @@ def add_wheel_sketch(doc: Any, name: str) -> Any:
 
 
 @contextmanager
-def generated_write(sketch: Any, outline: list[Any]) -> Iterator[None]:
+def generated_write(sketch: Any, outline: list[Any], source: Any) -> Iterator[None]:
     """Write gearwb's geometry into ``sketch``, ``outline`` its normal geometry and
-    the rest construction: a wheel sketch then knows that it holds only generated
-    geometry (a plain sketch recomputes as any other)."""
+    the rest construction, all made from ``source``: a wheel sketch then knows that
+    it holds only generated geometry (a plain sketch recomputes as any other)."""
     proxy = getattr(sketch, "Proxy", None)
     if isinstance(proxy, WheelSketch):
-        with _generated(proxy, outline):
+        with _generated(proxy, outline, source):
             yield
     else:
         yield
 
 
-def holds_only_generated(sketch: Any) -> bool:
-    """The sketch holds just what the pair last wrote into it, unedited since."""
+def written_source(sketch: Any) -> Any:
+    """What the sketch's geometry was last written from, while it holds just that
+    (unedited since, not reopened); else None."""
     proxy = getattr(sketch, "Proxy", None)
-    return isinstance(proxy, WheelSketch) and getattr(proxy, "_generated", False)
+    if isinstance(proxy, WheelSketch) and getattr(proxy, "_generated", False):
+        return proxy._source
+    return None
 
 
 def adopt_sketch(obj: Any) -> None:
