@@ -20,8 +20,8 @@ from conftest import ROOT
 
 FIXTURES = os.path.join(ROOT, "tests", "fixtures")
 # The outline's fits since the fixtures were saved (the fillets 1 nm then, 10 nm now; the
-# involutes 0.1 nm): no point of an outline moved by more than this, so no solid's volume
-# by more than its outline's length times its width times this.
+# involutes 0.1 nm then, 1 nm now): no point of an outline moved by more than this, so no
+# solid's volume by more than its outline's length times its width times this.
 OUTLINE_MOVE_MM = 1.1e-5
 
 

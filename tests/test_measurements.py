@@ -11,10 +11,14 @@ import numpy as np
 import pytest
 
 from gearwb import design_pair
+from gearwb.core.profile import INVOLUTE_TOLERANCE_MM
 from gearwb.app.sketch import write_wheel_sketch
 from gear_measure import chord_across_tooth, max_radius, over_pins
 
-SIZE_TOL = 1e-7   # mm: 0.1 nm, a thousand times tighter than the 0.1 um asked
+# mm: each flank is within the involute's fit tolerance (1 nm); a pin touching two flanks
+# at a pressure angle of 15 deg or more moves by at most 1 / sin 15 deg = 3.9 times that,
+# so a dimension over two pins by at most 8 times: 10 nm, ten times tighter than the 0.1 um asked
+SIZE_TOL = 10 * INVOLUTE_TOLERANCE_MM
 
 
 def inv(a):

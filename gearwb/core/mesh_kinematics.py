@@ -26,7 +26,7 @@ from .involute import inv
 from .mesh_result import MeshCheck, MeshStep
 from .model import PairDesign, WheelDesign
 from .placement import gear_turn_rad
-from .profile import ToothProfile
+from .profile import INVOLUTE_TOLERANCE_MM, ToothProfile
 
 # 128 samples a curve keep the play within 12 nm of the exact value on every design
 # tried (64: 230 nm, 512: 0.3 nm); the parabolic refinement does the rest
@@ -35,7 +35,9 @@ LIVE_STEPS = 24              # on every recompute: about 4 ms
 FINE_STEPS = 240             # the Check mesh command: about 45 ms
 FILLET_TABLE = 2001          # samples of the gear's fillet, polar angle against radius
 CONTACT_TOL_MM = 1e-4        # a tooth pair this close (on the working pitch circle) touches
-OVERLAP_TOL_MM = 1e-6        # deeper than this is an overlap: the involutes are fitted within 0.1 nm
+# deeper than this is an overlap: where the exact flanks just touch (no backlash), the
+# fitted ones, each within the involute's tolerance, may overlap by twice it
+OVERLAP_TOL_MM = 3 * INVOLUTE_TOLERANCE_MM
 
 
 @dataclass(frozen=True)

@@ -13,9 +13,11 @@ spread again by what the curve needs, each segment a tenth under it. The error
 of such a segment falls as h^6, so sampling between the knots sees it; the tests
 measure the built FreeCAD edges against the exact curves again, independently.
 The fillet keeps a knot at its 30 deg tangent point, where the root is rated.
-The involute is held to 0.1 nm: it is what the shop measures (thickness, span,
-pins) and what the mesh check finds overlaps on, and it needs only one to three
-segments. The fillet, which takes most of the segments, is held to 10 nm.
+The involute is held to 1 nm, ten times under the 10 nm asked: it is what the
+shop measures (thickness, span, pins: within a few nm) and what the mesh check
+finds overlaps on; one or two segments a flank. (0.1 nm took one more segment on
+most flanks: 4 % more STEP for nothing a caliper sees.) The fillet, which takes
+most of the segments, is held to 10 nm.
 """
 from __future__ import annotations
 
@@ -29,7 +31,7 @@ from .errors import GearGeometryError
 from .grid_search import first_crossing
 from .involute import inv
 
-INVOLUTE_TOLERANCE_MM = 1e-7   # as a distance from the exact curve
+INVOLUTE_TOLERANCE_MM = 1e-6   # as a distance from the exact curve
 CRITICAL_TANGENT_ANGLE = math.pi / 6   # ISO 6336-3's root section, external gears
 FILLET_TOLERANCE_MM = 1e-5
 _J = np.array([[0.0, -1.0], [1.0, 0.0]])  # a quarter turn
