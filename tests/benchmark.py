@@ -334,6 +334,64 @@ QtCore.QTimer.singleShot(0, done)
 """
 
 
+GUI_EDIT_PROBE = """
+import json, os, sys, time
+import FreeCAD as App
+import FreeCADGui as Gui
+from PySide import QtCore, QtGui
+def median(values):
+    return sorted(values)[len(values) // 2]
+def done():
+    seen = {}
+    try:
+        sys.path.insert(0, os.path.join(os.environ["GEARWB_ROOT"], "tests"))
+        import benchmark
+        import gearwb
+        involute_gear = benchmark._gears_workbench()
+        kinds = ["gearwb"] + (["anchor", "anchor with fillets"] if involute_gear else [])
+        if involute_gear:
+            from freecad.gears.basegear import ViewProviderGear
+        for z1, z2 in ((20, 60), (40, 400)):
+            for kind in kinds:
+                doc = App.newDocument("bench_gui")
+                if kind == "gearwb":
+                    objects = [gearwb.make_spur_gear_pair(doc, PinionTeeth=z1, GearTeeth=z2)]
+                    angle = "PressureAngle"
+                else:
+                    objects, angle = [], "pressure_angle"
+                    for z in (z1, z2):
+                        g = doc.addObject("Part::FeaturePython", "anchor")
+                        involute_gear(g)
+                        ViewProviderGear(g.ViewObject)
+                        g.num_teeth, g.module, g.height = z, 2.0, 10.0
+                        if kind == "anchor with fillets":
+                            g.root_fillet = 0.38   # ISO 53's rho_fP, in modules
+                        objects.append(g)
+                doc.recompute()
+                Gui.SendMsgToActiveView("ViewFit")
+                QtGui.QApplication.processEvents()
+                recompute, redraw = [], []
+                for k in range(8):
+                    for o in objects:
+                        setattr(o, angle, 20.5 if k % 2 == 0 else 20.0)
+                    t0 = time.perf_counter()
+                    doc.recompute()
+                    t1 = time.perf_counter()
+                    QtGui.QApplication.processEvents()
+                    recompute.append(t1 - t0)
+                    redraw.append(time.perf_counter() - t1)
+                seen[f"{kind} {z1}/{z2}"] = [median(recompute), median(redraw)]
+                App.closeDocument(doc.Name)
+    except Exception:
+        import traceback
+        seen["exception"] = traceback.format_exc()
+    finally:
+        json.dump(seen, open(os.environ["GEARWB_GUI_OUT"], "w"))
+        os._exit(0)
+QtCore.QTimer.singleShot(0, done)
+"""
+
+
 def bench_gui_startup() -> list[tuple[str, str]]:
     import shutil
     import tempfile
@@ -362,8 +420,41 @@ def bench_gui_startup() -> list[tuple[str, str]]:
             ("GUI start-up cost of gearwb's InitGui.py", f"{min(initgui) * 1e3:.2f} ms")]
 
 
+def bench_gui_edit() -> list[tuple[str, str]]:
+    """What a user waits for in the GUI after a PressureAngle edit: the recompute,
+    which there includes the 3D view's meshing of every shown solid (FreeCAD's
+    default deviation and angular deflection), and the redraw after it; against
+    the Gears workbench's two gears as they come (no root fillet: straight tip and
+    root lands) and with root fillets of ISO 53's radius, the same geometry load."""
+    import shutil
+    import tempfile
+
+    if not shutil.which("freecad") or not shutil.which("xvfb-run"):
+        return [("GUI edit", "skipped: freecad (GUI) or xvfb-run not installed")]
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from gui_run import ROOT, run_gui_session
+
+    os.environ["GEARWB_ROOT"] = ROOT
+    with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as f:
+        f.write(GUI_EDIT_PROBE)
+    seen, output = run_gui_session(script=f.name, timeout_s=600)
+    os.unlink(f.name)
+    if "exception" in seen or not seen:
+        return [("GUI edit", "failed: " + seen.get("exception", output[-300:]))]
+    rows = []
+    for size in ("20/60", "40/400"):
+        ours = seen[f"gearwb {size}"]
+        text = f"{ours[0] * 1e3:.0f} ms (+ redraw {ours[1] * 1e3:.0f} ms)"
+        if f"anchor {size}" in seen:
+            plain, filleted = seen[f"anchor {size}"][0], seen[f"anchor with fillets {size}"][0]
+            text += (f"; Gears workbench {plain * 1e3:.0f} ms ({ours[0] / plain:.2f}x), with root fillets "
+                     f"{filleted * 1e3:.0f} ms ({ours[0] / filleted:.2f}x)")
+        rows.append((f"GUI: recompute with the 3D view's meshing after an edit, {size}", text))
+    return rows
+
+
 BENCHES = [bench_design, bench_sketch, bench_pair, bench_mesh_check, bench_outputs,
-           bench_against_gears_workbench, bench_gui_startup]
+           bench_against_gears_workbench, bench_gui_edit, bench_gui_startup]
 
 
 def main() -> int:

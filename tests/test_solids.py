@@ -101,6 +101,69 @@ def test_solid_is_the_base_of_a_body_with_a_pocketed_bore(doc):
     doc.recompute()
     assert pocket.Shape.Volume > before and pocket.Shape.isValid() and up_to_date(doc)
     assert gear.Shape.Volume - pocket.Shape.Volume == pytest.approx(math.pi * 10 ** 2 * 12, rel=1e-9)
+    # ... and moves: 2 mm down, the bore still through it (on 0.20 the gear is moved, not extruded)
+    pair.Placement = App.Placement(App.Vector(0, 0, -2), App.Rotation())
+    doc.recompute()
+    assert gear.Shape.BoundBox.ZMin == pytest.approx(-2, abs=1e-9) and up_to_date(doc)
+    assert pocket.Shape.BoundBox.ZMin == pytest.approx(-2, abs=1e-9) and pocket.Shape.isValid()
+    assert gear.Shape.Volume - pocket.Shape.Volume == pytest.approx(math.pi * 10 ** 2 * 12, rel=1e-9)
+
+
+def _counted_extrusions(monkeypatch):
+    """The wheels extruded, by their sketch's shape, as wheel_solid makes them."""
+    import gearwb.app.wheel_solid as wheel_solid
+
+    made = []
+    extrude = wheel_solid.extruded_outline
+
+    def counted(outline, length_mm):
+        made.append(outline)
+        return extrude(outline, length_mm)
+
+    monkeypatch.setattr(wheel_solid, "extruded_outline", counted)
+    return made, extrude
+
+
+def _assert_is_its_outline_extruded(solid, extrude):
+    """The solid is its sketch's outline, where the sketch now is, extruded by the face
+    width: every vertex where the extrusion has it (1 pm), the same volume and faces."""
+    fresh = extrude(solid.Base.Shape, solid.Length.Value)
+    shape = solid.Shape
+    assert shape.isValid() and len(shape.Faces) == len(fresh.Faces)
+    assert max((a.Point - b.Point).Length for a, b in zip(shape.Vertexes, fresh.Vertexes)) < 1e-9
+    assert shape.Volume == pytest.approx(fresh.Volume, rel=1e-12)
+
+
+def test_a_move_moves_the_solids_made_where_freecad_lets_it_share_their_faces(doc, monkeypatch):
+    """A Placement edit, and the gear on a PinionTeeth edit (its outline kept, its
+    centre moved), move the solids already made on FreeCAD 0.20: no prism, the very
+    faces (so the 3D view keeps their mesh). FreeCAD 1.0 and 1.1 map every element
+    of a moved shape, dearer than the prism: they extrude again. Either way each
+    solid is its moved sketch's outline extruded."""
+    from gearwb.app.wheel_solid import MOVES_SOLIDS
+
+    pair = gearwb.make_spur_gear_pair(doc, PinionTeeth=19, GearTeeth=41)
+    extruded, extrude = _counted_extrusions(monkeypatch)
+    faces = {w: pair.getPropertyByName(f"{w}Solid").Shape.Faces for w in ("Pinion", "Gear")}
+    pair.Placement = App.Placement(App.Vector(3, 4, 5), App.Rotation(App.Vector(0, 0, 1), 30))
+    doc.recompute()
+    assert len(extruded) == (0 if MOVES_SOLIDS else 2) and up_to_date(doc)
+    for w in ("Pinion", "Gear"):
+        solid = pair.getPropertyByName(f"{w}Solid")
+        _assert_is_its_outline_extruded(solid, extrude)
+        assert all(a.isPartner(b) for a, b in zip(solid.Shape.Faces, faces[w])) == MOVES_SOLIDS
+    extruded.clear()
+    gear_faces = pair.GearSolid.Shape.Faces
+    pair.PinionTeeth = 20
+    doc.recompute()
+    assert [e.isPartner(pair.PinionSketch.Shape) for e in extruded] == [True] + [False] * (not MOVES_SOLIDS)
+    assert all(a.isPartner(b) for a, b in zip(pair.GearSolid.Shape.Faces, gear_faces)) == MOVES_SOLIDS
+    for solid in (pair.PinionSolid, pair.GearSolid):
+        _assert_is_its_outline_extruded(solid, extrude)
+    extruded.clear()
+    pair.FaceWidth = 12    # a new width: both extruded again
+    doc.recompute()
+    assert len(extruded) == 2 and pair.GearSolid.Shape.BoundBox.ZLength == pytest.approx(12, abs=1e-9)
 
 
 def test_solid_cut_by_part_cut_follows_the_pair(doc):

@@ -5,9 +5,18 @@ Part::Extrusion did this before and cost most of a recompute (0.6 s for a
 plane of 2,400 edges and sorts wires for holes. The outline is known to be one
 closed wire in the sketch's XY plane, so the face is made once, on that plane,
 from the wire the sketch already built; the solid is exactly the sketch's outline.
+
+Where only the sketch moved (a Placement edit, or the gear's sketch on a
+PinionTeeth edit, which keeps its outline but not its centre), FreeCAD 0.20 gets
+the last solid moved, its faces shared: no prism, and the 3D view finds the faces
+meshed already (a 400-tooth gear's Placement edit 102 -> 44 ms headless, 1.6 ->
+0.6 s in the GUI). FreeCAD 1.0 and 1.1 map every element of a replaced shape and
+of a new shape set on a feature: there the move costs more than the prism (74 ->
+108 ms on 1.1) and the view meshes it again all the same, so they re-extrude.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import FreeCAD as App
@@ -16,6 +25,8 @@ import Part
 from .proxy_state import TypedProxy
 
 TYPE_ID = "WheelSolid"
+# whether a solid whose sketch only moved is moved rather than extruded again (above)
+MOVES_SOLIDS = int(App.Version()[0]) < 1
 
 
 class WheelSolid(TypedProxy):
@@ -31,7 +42,24 @@ class WheelSolid(TypedProxy):
         obj.setEditorMode("Base", 1)
 
     def execute(self, obj: Any) -> None:
-        obj.Shape = extruded_outline(obj.Base.Shape, obj.Length.Value)
+        outline, length_mm = obj.Base.Shape, obj.Length.Value
+        made = getattr(self, "_made", None)
+        if MOVES_SOLIDS and made is not None and made.length_mm == length_mm and not outline.isNull() \
+                and outline.isPartner(made.outline):
+            solid = moved_solid(made.solid, made.outline.Placement, outline.Placement)
+        else:
+            solid = extruded_outline(outline, length_mm)
+        obj.Shape = solid
+        self._made = _Made(outline, length_mm, solid)
+
+
+@dataclass(frozen=True)
+class _Made:
+    """What a solid was last made of: its sketch's shape (a partner of the sketch's
+    shape for as long as the sketch's geometry is the same, wherever it is placed)."""
+    outline: Any
+    length_mm: float
+    solid: Any
 
 
 def extruded_outline(sketch_shape: Any, length_mm: float) -> Any:
@@ -48,6 +76,18 @@ def extruded_outline(sketch_shape: Any, length_mm: float) -> Any:
     wires = [w.copy(False) for w in sketch_shape.Wires]
     face = Part.Face(Part.Plane(placement.Base, normal), wires)
     return face.extrude(normal * length_mm)
+
+
+def moved_solid(solid: Any, old: Any, new: Any) -> Any:
+    """``solid``, made where an outline lay at placement ``old``, where it lies at
+    ``new``: its shells moved inside a new solid, the faces and their geometry
+    shared. The move cannot be the solid's own placement: a Part feature's
+    recompute sets that to the feature's, and PartDesign's base feature drops it."""
+    move = new.multiply(old.inverse())
+    moved = solid.Shells   # each access new handles on the same shells: these get placed
+    for shell in moved:
+        shell.Placement = move.multiply(shell.Placement)
+    return solid.replaceShape(list(zip(solid.Shells, moved)))
 
 
 def add_wheel_solid(doc: Any, name: str, sketch: Any, length_expression: str) -> Any:
