@@ -392,28 +392,35 @@ QtCore.QTimer.singleShot(0, done)
 """
 
 
-def bench_gui_startup() -> list[tuple[str, str]]:
+def _gui_sessions(probe: str, with_workbench: list[bool], timeout_s: int = 240) -> list[tuple[float, dict, str]]:
+    """The real GUI run on ``probe`` once per entry of ``with_workbench`` (gearwb
+    installed or not): each run's start time, what the probe saw and FreeCAD's
+    output; none where freecad or xvfb-run is missing."""
     import shutil
     import tempfile
 
     if not shutil.which("freecad") or not shutil.which("xvfb-run"):
-        return [("GUI start-up", "skipped: freecad (GUI) or xvfb-run not installed")]
+        return []
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     from gui_run import ROOT, run_gui_session
 
     os.environ["GEARWB_ROOT"] = ROOT
     with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as f:
-        f.write(STARTUP_PROBE)
-    wall = {True: [], False: []}
-    initgui = []
-    for _ in range(3):
-        for with_wb in (False, True):
-            t0 = time.time()
-            seen, _ = run_gui_session(script=f.name, with_workbench=with_wb)
-            wall[with_wb].append(seen["ready"] - t0)
-            if with_wb:
-                initgui.append(seen["initgui_s"])
+        f.write(probe)
+    runs = []
+    for with_wb in with_workbench:
+        t0 = time.time()
+        runs.append((t0, *run_gui_session(script=f.name, with_workbench=with_wb, timeout_s=timeout_s)))
     os.unlink(f.name)
+    return runs
+
+
+def bench_gui_startup() -> list[tuple[str, str]]:
+    runs = _gui_sessions(STARTUP_PROBE, [False, True] * 3)
+    if not runs:
+        return [("GUI start-up", "skipped: freecad (GUI) or xvfb-run not installed")]
+    wall = {with_wb: [seen["ready"] - t0 for t0, seen, _ in runs[with_wb::2]] for with_wb in (False, True)}
+    initgui = [seen["initgui_s"] for _, seen, _ in runs[1::2]]
     return [("GUI start-up to ready, without / with gearwb",
              f"{min(wall[False]):.2f} s / {min(wall[True]):.2f} s (best of 3 each, Xvfb start "
              "included; whole-process times vary by a few hundred ms)"),
@@ -426,19 +433,10 @@ def bench_gui_edit() -> list[tuple[str, str]]:
     default deviation and angular deflection), and the redraw after it; against
     the Gears workbench's two gears as they come (no root fillet: straight tip and
     root lands) and with root fillets of ISO 53's radius, the same geometry load."""
-    import shutil
-    import tempfile
-
-    if not shutil.which("freecad") or not shutil.which("xvfb-run"):
+    runs = _gui_sessions(GUI_EDIT_PROBE, [True], timeout_s=600)
+    if not runs:
         return [("GUI edit", "skipped: freecad (GUI) or xvfb-run not installed")]
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    from gui_run import ROOT, run_gui_session
-
-    os.environ["GEARWB_ROOT"] = ROOT
-    with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as f:
-        f.write(GUI_EDIT_PROBE)
-    seen, output = run_gui_session(script=f.name, timeout_s=600)
-    os.unlink(f.name)
+    _, seen, output = runs[0]
     if "exception" in seen or not seen:
         return [("GUI edit", "failed: " + seen.get("exception", output[-300:]))]
     rows = []
