@@ -33,6 +33,7 @@ from gearwb.core.mesh_kinematics import LIVE_STEPS, mesh_check_curves
 from gearwb.core.profile import wheel_profile
 
 SAVE_EVERY = 100
+MOVE_EVERY = 7
 MEMORY_GROWTH_LIMIT_MB = 200.0
 SIZE_TOL_MM = 1e-6
 SHIFTS = (-1.0, 1.5)
@@ -95,6 +96,20 @@ def geometry(pair) -> tuple:
             pair.PinionSketch.Shape.Length, pair.GearSketch.Shape.Length)
 
 
+def solid_off_outline_mm(solid, sketch) -> float:
+    """How far the solid's vertices on its sketch's plane lie from the sketch's own
+    vertices (mm, in the sketch's frame, paired in sorted order): 0 for the outline
+    extruded where the sketch is; infinite where they do not pair up."""
+    inverse = sketch.Placement.inverse()
+    own = sorted((round(p.x, 6), round(p.y, 6), p.x, p.y) for p in
+                 (inverse.multVec(v.Point) for v in sketch.Shape.Vertexes))
+    local = (inverse.multVec(v.Point) for v in solid.Shape.Vertexes)
+    bottom = sorted((round(p.x, 6), round(p.y, 6), p.x, p.y) for p in local if abs(p.z) < 1e-6)
+    if len(bottom) != len(own):
+        return math.inf
+    return max((math.hypot(a[2] - b[2], a[3] - b[3]) for a, b in zip(bottom, own)), default=0.0)
+
+
 def same_geometry(a: tuple, b: tuple) -> bool:
     """Counts equal, lengths within 1e-12 relative: a file keeps the poles to the
     last digits, and OCC's length of the read-back curves (or of the same sketch
@@ -104,7 +119,7 @@ def same_geometry(a: tuple, b: tuple) -> bool:
 
 class Soak:
     def __init__(self, steps: int, seed: int, solids: bool = False) -> None:
-        self.steps, self.rng = steps, random.Random(seed)
+        self.steps, self.rng, self.solids = steps, random.Random(seed), solids
         self.counts: collections.Counter = collections.Counter()
         self.failures: list[str] = []
         self.slowest = (0.0, {})
@@ -158,13 +173,32 @@ class Soak:
         if pair.Status != status or abs(pair.CentreDistance.Value - d.centre_distance) > 1e-9:
             self.fail(n, f"results {pair.Status}/{pair.CentreDistance} against the core's "
                          f"{status}/{d.centre_distance}", current)
-        gear_centre = pair.GearSketch.Placement.Base
+        gear_centre = pair.Placement.inverse().multVec(pair.GearSketch.Placement.Base)  # in the pair's frame
         if abs(gear_centre.x - d.centre_distance) > 1e-9 or abs(gear_centre.y) > 1e-9:
             self.fail(n, f"gear placed at {gear_centre}, not ({d.centre_distance}, 0)", current)
         for sketch, w in ((pair.PinionSketch, d.pinion), (pair.GearSketch, d.gear)):
             tip, root = radii(sketch)
             if abs(tip - w.tip_radius) > SIZE_TOL_MM or abs(root - w.root_radius) > SIZE_TOL_MM:
                 self.fail(n, f"{w.name} radii {tip}, {root} against {w.tip_radius}, {w.root_radius}", current)
+        self.check_solids(n, current)
+
+    def check_solids(self, n: int, current: dict) -> None:
+        """With solids, each is its sketch's outline where the sketch is."""
+        for w in ("Pinion", "Gear") if self.solids else ():
+            off = solid_off_outline_mm(getattr(self.pair, f"{w}Solid"), getattr(self.pair, f"{w}Sketch"))
+            if off > SIZE_TOL_MM:
+                self.fail(n, f"the {w.lower()}'s solid lies {off} mm off its sketch", current)
+
+    def move(self, n: int) -> None:
+        """A Placement edit alone: both wheels move (on FreeCAD 0.20 their solids with them)."""
+        rng = self.rng
+        self.pair.Placement = App.Placement(App.Vector(*(rng.uniform(-100, 100) for _ in range(3))),
+                                            App.Rotation(rng.uniform(0, 360), rng.uniform(-90, 90), 0))
+        self.doc.recompute()
+        self.counts["moved"] += 1
+        if not all(o.State == ["Up-to-date"] for o in self.doc.Objects):
+            self.fail(n, f"after a move, states {[(o.Name, o.State) for o in self.doc.Objects]}", {})
+        self.check_solids(n, {"Placement": str(self.pair.Placement)})
 
     def save_and_reopen(self, n: int) -> None:
         path = os.path.join(self.folder, "soak.FCStd")
@@ -181,6 +215,8 @@ class Soak:
         start = time.perf_counter()
         for n in range(1, self.steps + 1):
             self.step(n)
+            if n % MOVE_EVERY == 0:
+                self.move(n)
             if n % SAVE_EVERY == 0 or n == self.steps:
                 self.save_and_reopen(n)
             if n % 10 == 0:
