@@ -184,7 +184,9 @@ class Soak:
 
     def check_solids(self, n: int, current: dict) -> None:
         """With solids, each is its sketch's outline where the sketch is."""
-        for w in ("Pinion", "Gear") if self.solids else ():
+        if not self.solids:
+            return
+        for w in ("Pinion", "Gear"):
             off = solid_off_outline_mm(getattr(self.pair, f"{w}Solid"), getattr(self.pair, f"{w}Sketch"))
             if off > SIZE_TOL_MM:
                 self.fail(n, f"the {w.lower()}'s solid lies {off} mm off its sketch", current)

@@ -44,13 +44,14 @@ class WheelSolid(TypedProxy):
     def execute(self, obj: Any) -> None:
         outline, length_mm = obj.Base.Shape, obj.Length.Value
         made = getattr(self, "_made", None)
-        if MOVES_SOLIDS and made is not None and made.length_mm == length_mm and not outline.isNull() \
+        if made is not None and made.length_mm == length_mm and not outline.isNull() \
                 and outline.isPartner(made.outline):
             solid = moved_solid(made.solid, made.outline.Placement, outline.Placement)
         else:
             solid = extruded_outline(outline, length_mm)
         obj.Shape = solid
-        self._made = _Made(outline, length_mm, solid)
+        # kept only where a move can use it
+        self._made = _Made(outline, length_mm, solid) if MOVES_SOLIDS else None
 
 
 @dataclass(frozen=True)
