@@ -9,7 +9,11 @@ involute in closed form, the generated fillet tabulated from its curve. The
 free turn each way is the least angular gap over the pinion's outline,
 sampled on every curve that can enter the gear, refined by a parabola through
 the three samples about the least one, with the outline's exact crossings of
-the gear's tip circle (where the gear's tip corner touches) added. A pinion
+the gear's tip circle (where the gear's tip corner touches) added. The samples
+are worked out in two passes (``_gaps``): every fourth finds where the least
+lies, then those about it; on 395 designs, shifted, undercut and overlapping
+among them, the result is the same to the last bit as from every sample, in
+half the time or less. A pinion
 point inside a gear tooth is an overlap; its angular depth times its radius is
 the overlap's depth. A one-pitch cycle is worked out on its first half and
 mirrored (``_mirrored``). Lengths in mm, angles in radians.
@@ -31,8 +35,10 @@ from .profile import INVOLUTE_TOLERANCE_MM, ToothProfile
 # 128 samples a curve keep the play within 12 nm of the exact value on every design
 # tried (64: 230 nm, 512: 0.3 nm); the parabolic refinement does the rest
 SAMPLES_PER_CURVE = 128
-LIVE_STEPS = 24              # on every recompute: about 4 ms
-FINE_STEPS = 240             # the Check mesh command: about 45 ms
+COARSE_STRIDE = 4            # the first pass takes every 4th sample (33 a curve)
+WINDOW_HALF = 5              # the second: those within a first-pass interval of it, and one more
+LIVE_STEPS = 24              # on every recompute: about 3 ms
+FINE_STEPS = 240             # the Check mesh command: about 14 ms
 FILLET_TABLE = 2001          # samples of the gear's fillet, polar angle against radius
 CONTACT_TOL_MM = 1e-4        # a tooth pair this close (on the working pitch circle) touches
 # deeper than this is an overlap: where the exact flanks just touch (no backlash), the
@@ -121,55 +127,115 @@ def _refined_min(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _gaps(d: PairDesign, gear: ToothShape, curves: np.ndarray, pinion_angles: np.ndarray) -> _Gaps:
+    """The free turns and overlaps at each pinion angle, in two passes: every
+    COARSE_STRIDE-th sample of each curve finds where its least room (each way)
+    and its nearest approach to the gear's centre lie, then the samples in a
+    window about each are worked out. Arrays of every sample (steps x teeth x
+    curves x samples, 330 kB) cost more in page faults than in arithmetic."""
     z1, z2 = d.pinion.teeth, d.gear.teeth
     pitch1, pitch2 = 2 * math.pi / z1, 2 * math.pi / z2
-    tip = d.gear.tip_radius
     reach = math.ceil(d.contact_ratio / 2 + 1)   # pitches from the pitch point that can touch
-    teeth = np.arange(-reach, reach + 1)                                # pinion teeth by the mesh
-    turn = pinion_angles[:, None] + teeth[None, :] * pitch1              # (steps, teeth)
-    c, s = np.cos(turn)[..., None, None], np.sin(turn)[..., None, None]
-    x, y = curves[None, None, ..., 0], curves[None, None, ..., 1]
-    px, py = c * x - s * y - d.centre_distance, s * x + c * y            # from the gear's centre
-    rho = np.hypot(px, py)                                              # (steps, teeth, curves, samples)
-    # only a curve with a sample inside the gear's tip circle can touch or overlap (about
-    # half of them): the rest is worked out on those alone, (curves entering, samples)
-    entering = np.nonzero((rho <= tip).any(axis=-1))
-    ex, ey, er = px[entering], py[entering], rho[entering]
+    turn = pinion_angles[:, None] + np.arange(-reach, reach + 1)[None, :] * pitch1   # (steps, teeth)
     gear_angle = gear_turn_rad(z2) - pinion_angles * z1 / z2
-    psi = np.mod(np.arctan2(ey, ex) - gear_angle[entering[0], None], pitch2)   # in the gear's space
-    half = gear.half_angle(er)
-    inside = er <= tip
-    lower, upper = psi - half, pitch2 - half - psi                      # room each way
-    flank_depth = np.maximum(-np.minimum(lower, upper), 0) * er
-    root_depth = np.maximum(d.gear.root_radius - er, 0)
-    deepest = np.where(inside, np.maximum(flank_depth, root_depth), 0.0).max(axis=-1, initial=0.0)
-    depth = np.zeros(len(pinion_angles))
-    np.maximum.at(depth, entering[0], deepest)                          # each step's deepest overlap
-    lower, upper = np.where(inside, lower, OUTSIDE), np.where(inside, upper, OUTSIDE)
-    lower, upper = _with_tip_crossings(lower, upper, er, psi, tip, gear, pitch2)
+    coarse = _coarse_samples(curves.shape[1])
+    x, y = _from_gear_centre(curves[None, None, :, coarse], np.cos(turn)[..., None, None],
+                             np.sin(turn)[..., None, None], d.centre_distance)
+    # only a curve that can reach inside the gear's tip circle can touch or overlap (about
+    # half of them); a point between two samples is within half the arc between them of one
+    reach_in = d.gear.tip_radius + _half_arc_between(curves[:, coarse])[None, None, :]
+    rows = np.nonzero(np.hypot(x, y).min(axis=-1) <= reach_in)
+    step, tooth, curve = rows
+    c, s = np.cos(turn[step, tooth])[:, None], np.sin(turn[step, tooth])[:, None]
+    first = _rooms(d, gear, x[rows], y[rows], gear_angle[step], pitch2)
+    # the windows about the first pass's nearest approach (where a tip may reach the
+    # root), least room turning counter-clockwise and least room clockwise: one pass
+    least_at = np.stack([np.argmin(v, axis=-1) for v in (first.gear_rho, first.lower, first.upper)])
+    first_of = np.clip(coarse[least_at] - WINDOW_HALF, 0, curves.shape[1] - 2 * WINDOW_HALF - 1)
+    index = first_of[..., None] + np.arange(2 * WINDOW_HALF + 1)                 # (3, rows, window)
+    wx, wy = (v.reshape(-1, index.shape[-1])
+              for v in _from_gear_centre(curves[curve[:, None], index], c, s, d.centre_distance))
+    windows = _rooms(d, gear, wx, wy, np.tile(gear_angle[step], 3), pitch2)
+    deepest = np.maximum(first.depth, windows.depth.reshape(3, -1).max(axis=0))
     tol = CONTACT_TOL_MM / d.gear.working_pitch_radius
     ways = []
-    for room in (lower, upper):
-        least, at = np.full(rho.shape[:3], OUTSIDE), np.zeros(rho.shape[:3], dtype=int)
-        least[entering], at[entering] = _refined_min(room)
-        ways.append(_touch(least, at, rho, curves, tol, tip))
+    for k, room in ((1, windows.lower), (2, windows.upper)):
+        in_window = slice(k * len(step), (k + 1) * len(step))
+        least, at = _refined_min(room[in_window])
+        per_curve = np.full(turn.shape + curves.shape[:1], OUTSIDE)
+        sample, gear_rho = np.zeros(per_curve.shape, dtype=int), np.zeros(per_curve.shape)
+        per_curve[rows], sample[rows] = least, np.take_along_axis(index[k], at[:, None], 1)[:, 0]
+        gear_rho[rows] = np.take_along_axis(windows.gear_rho[in_window], at[:, None], 1)[:, 0]
+        ways.append(_touch(per_curve, sample, gear_rho, curves, tol, d.gear.tip_radius))
+    depth = np.zeros(len(pinion_angles))
+    np.maximum.at(depth, step, deepest)                                  # each step's deepest overlap
     return _Gaps(ways[0], ways[1], depth)
 
 
-def _touch(per_curve: np.ndarray, sample: np.ndarray, rho: np.ndarray, curves: np.ndarray, tol_rad: float,
+def _coarse_samples(samples: int) -> np.ndarray:
+    """The first pass's samples of a curve: every COARSE_STRIDE-th, and its end."""
+    return np.unique(np.append(np.arange(0, samples, COARSE_STRIDE), samples - 1))
+
+
+def _half_arc_between(samples: np.ndarray) -> np.ndarray:
+    """(curves,): half the longest arc between two neighbouring samples of each
+    curve (curves, samples, 2), bounded by their chord with a margin: the curves
+    turn a few degrees between two coarse samples, where arc / chord < 1.001."""
+    chords = np.hypot(*np.moveaxis(np.diff(samples, axis=1), -1, 0))
+    return 0.5 * 1.05 * chords.max(axis=1)
+
+
+def _from_gear_centre(xy: np.ndarray, c: np.ndarray, s: np.ndarray,
+                      centre_distance: float) -> tuple[np.ndarray, np.ndarray]:
+    """x and y of pinion points ``xy`` (..., 2) turned by the angle of cosine c
+    and sine s about the pinion's centre, then seen from the gear's (kept apart:
+    each array half the size, under the size glibc maps afresh for every temporary)."""
+    x, y = xy[..., 0], xy[..., 1]
+    return c * x - s * y - centre_distance, s * x + c * y
+
+
+@dataclass(frozen=True)
+class _Rooms:
+    """At each sample of each row (a pinion curve at a step): the gear's free turn
+    each way before the sample touches a gear flank (OUTSIDE beyond the gear's tip
+    circle), the sample's radius from the gear's centre, and the row's deepest overlap."""
+    lower: np.ndarray          # rad, (rows, samples)
+    upper: np.ndarray
+    gear_rho: np.ndarray       # mm
+    depth: np.ndarray          # mm, (rows,)
+
+
+def _rooms(d: PairDesign, gear: ToothShape, x: np.ndarray, y: np.ndarray, gear_angle: np.ndarray,
+           pitch2: float) -> _Rooms:
+    """The rooms of samples at ``x``, ``y`` (rows, samples) from the gear's centre,
+    the gear turned by ``gear_angle`` (rows,). A sample inside a gear tooth overlaps
+    it: its angular depth times its radius; inside the root circle, by how far."""
+    tip = d.gear.tip_radius
+    rho = np.hypot(x, y)
+    psi = np.mod(np.arctan2(y, x) - gear_angle[:, None], pitch2)   # in the gear's space
+    half = gear.half_angle(rho)
+    inside = rho <= tip
+    lower, upper = psi - half, pitch2 - half - psi                      # room each way
+    flank_depth = np.maximum(-np.minimum(lower, upper), 0) * rho
+    root_depth = np.maximum(d.gear.root_radius - rho, 0)
+    depth = np.where(inside, np.maximum(flank_depth, root_depth), 0.0).max(axis=-1, initial=0.0)
+    lower, upper = np.where(inside, lower, OUTSIDE), np.where(inside, upper, OUTSIDE)
+    lower, upper = _with_tip_crossings(lower, upper, rho, psi, tip, gear, pitch2)
+    return _Rooms(lower, upper, rho, depth)
+
+
+def _touch(per_curve: np.ndarray, sample: np.ndarray, gear_rho: np.ndarray, curves: np.ndarray, tol_rad: float,
            tip_radius: float) -> _Touch:
-    """The touch one way from each curve's least room that way and the sample
-    where it is (steps, teeth, curves); rho (steps, teeth, curves, samples), each
-    pinion sample's radius from the gear's centre."""
+    """The touch one way from each curve's least room that way, the sample where
+    it is and that sample's radius from the gear's centre (steps, teeth, curves)."""
     per_tooth = per_curve.min(axis=2)
     least = per_tooth.min(axis=1)
     touching = per_tooth <= least[:, None] + tol_rad                    # (steps, teeth)
     curve = np.argmin(per_curve, axis=2)                                # where each pair is closest
     at = np.take_along_axis(sample, curve[..., None], 2)[..., 0]
-    steps, tooth = np.indices(curve.shape)
     pinion_rho = np.hypot(curves[curve, at, 0], curves[curve, at, 1])
+    seen_rho = np.take_along_axis(gear_rho, curve[..., None], 2)[..., 0]
     return _Touch(np.maximum(least, 0), touching.sum(axis=1), np.where(touching, pinion_rho, np.nan),
-                  np.where(touching, np.minimum(rho[steps, tooth, curve, at], tip_radius), np.nan))
+                  np.where(touching, np.minimum(seen_rho, tip_radius), np.nan))
 
 
 def _mirrored(half: _Gaps, steps: int) -> _Gaps:
