@@ -10,6 +10,7 @@ import pytest
 
 import gearwb
 from gearwb.app.mesh_plot import mesh_figure, plot_mesh_check
+from gearwb.core import mesh_kinematics
 from gearwb.core.mesh_kinematics import mesh_check_curves
 from gearwb.core.profile import wheel_profile
 from occ_mesh_oracle import occ_check_mesh
@@ -78,6 +79,18 @@ def test_a_one_pitch_cycle_mirrors_its_first_half_exactly(name, steps):
     assert one.pinion_contact_span_mm == pytest.approx(two.pinion_contact_span_mm, abs=1e-9)
     assert one.gear_contact_span_mm == pytest.approx(two.gear_contact_span_mm, abs=1e-9)
     assert one.max_overlap_depth_mm == pytest.approx(two.max_overlap_depth_mm, abs=1e-9)
+
+
+@pytest.mark.parametrize("name", sorted(DESIGNS))
+def test_the_two_passes_find_what_every_sample_finds(name, monkeypatch):
+    """The check's first pass takes every fourth sample to find where the least
+    room lies; a first pass of every sample must give the very same mesh."""
+    d = gearwb.design_pair(**DESIGNS[name])
+    profiles = wheel_profile(d, d.pinion), wheel_profile(d, d.gear)
+    two_passes = mesh_check_curves(d, *profiles, 60)
+    monkeypatch.setattr(mesh_kinematics, "COARSE_STRIDE", 1)
+    every_sample = mesh_check_curves(d, *profiles, 60)
+    assert mesh_kinematics.COARSE_STRIDE == 1 and two_passes == every_sample, name
 
 
 def start_of_active_profile(d, wheel, mate):
