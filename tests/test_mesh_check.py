@@ -7,6 +7,8 @@ from __future__ import annotations
 import math
 
 import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 
 import gearwb
 from gearwb.app.mesh_plot import mesh_figure, plot_mesh_check
@@ -91,6 +93,30 @@ def test_the_two_passes_find_what_every_sample_finds(name, monkeypatch):
     monkeypatch.setattr(mesh_kinematics, "COARSE_STRIDE", 1)
     every_sample = mesh_check_curves(d, *profiles, 60)
     assert mesh_kinematics.COARSE_STRIDE == 1 and two_passes == every_sample, name
+
+
+DESIGN_INPUTS = st.fixed_dictionaries({
+    "Module": st.floats(0.3, 10), "PressureAngle": st.floats(14.5, 30),
+    "PinionTeeth": st.integers(6, 60), "GearTeeth": st.integers(8, 320),
+    "PinionProfileShift": st.floats(-0.4, 0.8), "GearProfileShift": st.floats(-0.4, 0.6),
+    "AddendumFactor": st.floats(0.8, 1.25), "RootFilletFactor": st.floats(0.1, 0.45),
+    "BacklashSource": st.sampled_from(["Model", "Recommended", "Custom", "None"]),
+    "CustomBacklash": st.floats(0.0, 0.3)})
+
+
+@settings(max_examples=60, deadline=None)
+@given(inputs=DESIGN_INPUTS)
+def test_the_two_passes_find_what_every_sample_finds_on_random_designs(inputs):
+    try:
+        d = gearwb.design_pair(**inputs)
+        profiles = wheel_profile(d, d.pinion), wheel_profile(d, d.gear)
+    except gearwb.GearError:
+        assume(False)
+    two_passes = mesh_check_curves(d, *profiles, 24)
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(mesh_kinematics, "COARSE_STRIDE", 1)
+        every_sample = mesh_check_curves(d, *profiles, 24)
+    assert two_passes == every_sample, inputs
 
 
 def start_of_active_profile(d, wheel, mate):
