@@ -205,3 +205,17 @@ def test_flagged_in_the_tree_and_kept_through_save_and_reopen(App, doc, tmp_path
     again.recompute()
     assert p.Status == "OK" and float(p.TangentialForce.getValueAs("N")) == pytest.approx(2000 / 40, rel=1e-12)
     App.closeDocument(again.Name)
+
+
+def test_a_torque_on_teeth_the_rating_cannot_take_is_a_finding_not_a_traceback(doc):
+    """Found by the soak: a 0.5 deg pressure angle (contact ratio 4.03) made the rating
+    raise, the pair went Invalid with a Python traceback and kept its old findings."""
+    pair = gearwb.make_spur_gear_pair(doc, MakeSolids=False)
+    doc.recompute()
+    for name, value in dict(PressureAngle=0.5, PinionTeeth=16, GearTeeth=79, PinionTorque=177.0).items():
+        setattr(pair, name, value)
+    doc.recompute()
+    assert up_to_date(doc)
+    assert any(f.startswith("warning: load-rating: PinionTorque 177 N·m is not rated: the contact ratio 4.03")
+               for f in pair.Findings), pair.Findings
+    assert pair.ContactStress.Value == 0 and pair.Status == "Warning"

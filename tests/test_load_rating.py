@@ -22,7 +22,7 @@ import math
 
 import pytest
 
-from gearwb import GearInputError, design_pair
+from gearwb import GearGeometryError, GearInputError, design_pair
 from gearwb.core import load_rating as lr
 from gearwb.core.materials import BY_NAME, MATERIALS, Material, Method, elasticity_factor
 from gearwb.core.result_schema import LOAD_RESULTS, load_result_values
@@ -319,6 +319,31 @@ def test_a_tooth_that_is_no_beam_is_not_rated_and_says_so():
     assert set(load_result_values(d).values()) == {0.0}
     finding = next(f for f in d.findings if f.code == "load-rating")
     assert finding.level.label == "warning" and "not rated" in finding.message
+
+
+# found by the soak: the rating raised "math domain error", and the pair in a document broke
+UNRATABLE = {
+    "gear tip inside its base circle": (dict(PinionTeeth=46, GearTeeth=3, AddendumFactor=0.01,
+                                             GearProfileShift=-0.48, PinionTorque=49), "lies inside the base circle"),
+    "contact ratio above 4": (dict(PressureAngle=0.5, PinionTeeth=16, GearTeeth=79, PinionTorque=177),
+                              "contact ratio 4.03"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(UNRATABLE))
+def test_teeth_the_rating_cannot_take_are_not_rated_and_the_pair_says_why(name):
+    inputs, why = UNRATABLE[name]
+    d = design_pair(**inputs)
+    assert d.load is None and why in d.unrated_why, (name, d.unrated_why)
+    finding = next(f for f in d.findings if f.code == "load-rating")
+    assert finding.level.label == "warning" and "is not rated: " in finding.message and why in finding.message
+    assert set(load_result_values(d).values()) == {0.0}
+
+
+def test_the_contact_ratio_factor_ends_where_its_formula_does():
+    assert lr.contact_ratio_factor(3.999) == pytest.approx(math.sqrt(0.001 / 3), rel=1e-9)
+    with pytest.raises(GearGeometryError, match="below 4"):
+        lr.contact_ratio_factor(4.0)
 
 
 def test_design_for_with_a_torque_ranks_by_the_weaker_safety():

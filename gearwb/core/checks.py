@@ -206,8 +206,7 @@ def _load(d: PairDesign) -> Iterable[Finding]:
     if rating is None:
         if i.rated:
             yield Finding(Level.WARNING, "load-rating",
-                          f"PinionTorque {i.pinion_torque_nm:g} N·m is not rated: these teeth have no root "
-                          "section a rating can use; correct the outline first (its own finding says why)")
+                          f"PinionTorque {i.pinion_torque_nm:g} N·m is not rated: {d.unrated_why}")
         return
     yield Finding(Level.INFO, "load",
                   f"{rating.torque_nm:g} N·m at {i.pinion_speed_rpm:g} rpm, K_A {i.application_factor:g}: F_t "

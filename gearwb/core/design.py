@@ -30,19 +30,20 @@ def design_pair(inputs: GearPairInputs | None = None, **properties: object) -> P
     elif properties:
         inputs = inputs.with_properties(**properties)
     draft = _compute(inputs)
-    draft = replace(draft, load=_rating(draft))
+    load, unrated_why = _rating(draft)
+    draft = replace(draft, load=load, unrated_why=unrated_why)
     return replace(draft, findings=tuple(run_checks(draft)))
 
 
-def _rating(d: PairDesign) -> LoadRating | None:
-    """The load rating, with a torque; None without, or where the root cannot be built
-    (the outline's own error says why)."""
+def _rating(d: PairDesign) -> tuple[LoadRating | None, str]:
+    """The load rating, with a torque; None without, or where these teeth cannot be
+    rated, with the reason."""
     if not d.inputs.rated:
-        return None
+        return None, ""
     try:
-        return rate_load(d)
-    except GearGeometryError:
-        return None
+        return rate_load(d), ""
+    except GearGeometryError as e:
+        return None, str(e)
 
 
 def _compute(i: GearPairInputs) -> PairDesign:

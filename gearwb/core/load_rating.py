@@ -24,10 +24,11 @@ from __future__ import annotations
 
 import math
 from . import materials
+from .errors import GearGeometryError
 from .load_result import LoadRating, WheelRating
 from .materials import Material, Method
 from .model import PairDesign, WheelDesign
-from .profile import generated_fillet
+from .profile import generated_fillet, require_involute_flank
 from .root_form import lewis_factor, root_section, single_contact_radius
 
 DYNAMIC_K1 = 15.3           # ISO 6336-1 (2006), spur, accuracy grade 7
@@ -63,7 +64,12 @@ def zone_factor(pressure_angle: float, working_pressure_angle: float) -> float:
 
 
 def contact_ratio_factor(contact_ratio: float) -> float:
-    """Z_eps of a spur pair: sqrt((4 - eps_alpha) / 3)."""
+    """Z_eps of a spur pair: sqrt((4 - eps_alpha) / 3); GearGeometryError from
+    eps_alpha = 4 on, where the formula gives no factor."""
+    if contact_ratio >= 4:
+        raise GearGeometryError(f"the contact ratio {contact_ratio:.2f} is beyond ISO 6336-2's contact ratio "
+                                "factor sqrt((4 - eps_alpha) / 3), which needs eps_alpha below 4; raise the "
+                                "pressure angle or lower the addendum")
     return math.sqrt((4 - contact_ratio) / 3)
 
 
@@ -96,7 +102,10 @@ def single_contact_factors(d: PairDesign) -> tuple[float, float]:
 
 
 def rate_load(d: PairDesign) -> LoadRating:
-    """The load rating of pair ``d`` for its Load inputs (a torque above 0)."""
+    """The load rating of pair ``d`` for its Load inputs (a torque above 0);
+    GearGeometryError where its teeth cannot be rated."""
+    for w in d.wheels:
+        require_involute_flank(w)
     i = d.inputs
     first, second = materials.BY_NAME[i.pinion_material], materials.BY_NAME[i.gear_material]
     d1, b, m = 2 * d.pinion.pitch_radius, i.face_width_mm, i.module_mm

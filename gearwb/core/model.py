@@ -61,6 +61,7 @@ class PairDesign:
     nearest_centre_distance: float  # ... and the nearest distance nothing stops (NaN: none)
     findings: tuple[Finding, ...]
     load: LoadRating | None = None  # with a PinionTorque above 0
+    unrated_why: str = ""           # with a PinionTorque and no rating: why not
 
     @property
     def working_pressure_angle_deg(self) -> float:

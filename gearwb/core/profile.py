@@ -140,10 +140,7 @@ def wheel_profile(d: PairDesign, w: WheelDesign) -> ToothProfile:
     fillet, beta_root, beta_flank, undercut = (generated.jet, generated.beta_root, generated.beta_form,
                                                generated.undercut)
     involute = _involute_jet(w.base_radius, base_point_angle)
-    if w.tip_radius <= w.base_radius:
-        raise GearGeometryError(f"{w.name}: the tip circle ({w.tip_radius:.4f} mm) lies inside the base "
-                                f"circle ({w.base_radius:.4f} mm): the teeth have no involute flank; raise "
-                                "the addendum or the profile shift")
+    require_involute_flank(w)
     form_point = fillet(np.array([beta_flank]))[0][0]
     form_radius = float(np.hypot(*form_point))
     tip_angle = base_point_angle - float(inv(math.acos(w.base_radius / w.tip_radius)))
@@ -171,6 +168,14 @@ def wheel_profile(d: PairDesign, w: WheelDesign) -> ToothProfile:
     if space_angle > 1e-12:
         segments.append(Arc(np.zeros(2), w.root_radius, root_angle, root_angle + space_angle))
     return ToothProfile(w.teeth, tuple(segments), inv_fit, form_radius, undercut)
+
+
+def require_involute_flank(w: WheelDesign) -> None:
+    """GearGeometryError where wheel ``w``'s tip circle lies inside its base circle."""
+    if w.tip_radius <= w.base_radius:
+        raise GearGeometryError(f"{w.name}: the tip circle ({w.tip_radius:.4f} mm) lies inside the base "
+                                f"circle ({w.base_radius:.4f} mm): the teeth have no involute flank; raise "
+                                "the addendum or the profile shift")
 
 
 def _roll_angle(radius: float, base_radius: float) -> float:

@@ -52,7 +52,8 @@ def root_section(d: PairDesign, w: WheelDesign, load_radius: float,
     h_fe = x_load - float(point[0])
     if not (s_fn > 0 and h_fe > 0 and rho_f > 0):
         raise GearGeometryError(f"{w.name}: no root section to rate: the load line crosses the tooth's centre "
-                                f"line {-h_fe:.4f} mm below its 30 deg tangent points; the tooth is no beam")
+                                f"line {-h_fe:.4f} mm below its 30 deg tangent points; the tooth is no beam: give "
+                                "the wheel more teeth or a larger profile shift")
     form = 6 * (h_fe / m) * math.cos(alpha_fen) / ((s_fn / m) ** 2 * math.cos(alpha))
     slenderness = s_fn / h_fe
     q_s = s_fn / (2 * rho_f)
