@@ -417,3 +417,21 @@ def test_commands_on_a_refused_or_stale_pair_say_why_and_write_nothing(doc, pair
     assert list(tmp_path.iterdir()) == []
     doc.recompute()
     assert export_json(pair, str(tmp_path / "p.json")) and len(list(tmp_path.iterdir())) == 1
+
+
+def test_a_fillet_rated_at_its_root_end_builds(doc):
+    """Found by the soak: a 3-tooth pinion's rated point 2e-16 rad from its fillet's
+    root end gave OCC a knot interval it refuses; the pair went Invalid."""
+    from gearwb.core.profile import wheel_profile
+    from test_profile_math import ROOT_END_RATED
+
+    pair = gearwb.make_spur_gear_pair(doc, MakeSolids=False)
+    doc.recompute()
+    for name, value in ROOT_END_RATED.items():
+        setattr(pair, name, value)
+    doc.recompute()
+    assert all(o.State == ["Up-to-date"] for o in doc.Objects), [(o.Name, o.State) for o in doc.Objects]
+    d = gearwb.design_pair(**ROOT_END_RATED)
+    segments = len(wheel_profile(d, d.pinion).segments)
+    assert pair.PinionSketch.GeometryCount == 4 + 3 * segments and pair.PinionSketch.Shape.isClosed()
+    assert pair.Status == "Error" and any("contact-ratio" in f for f in pair.Findings)

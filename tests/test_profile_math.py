@@ -116,6 +116,27 @@ def test_the_fillet_fit_spreads_its_knots_fewer_than_halving_gives(inputs):
         < len(halved) - 1
 
 
+# found by the soak: this pinion's rated point lies 2e-16 rad from its fillet's root end,
+# and the knot there made OCC refuse the curve ("Knots interval values too close")
+ROOT_END_RATED = dict(Module=3.044456975163925, PressureAngle=23.684101898835753, PinionTeeth=3, GearTeeth=110,
+                      AddendumFactor=0.01, PinionProfileShift=0.8574215958840667, BacklashSource="None")
+
+
+def test_a_break_at_an_end_of_the_fit_is_that_end():
+    from gearwb.core import curves
+    from gearwb.core.profile import FILLET_TOLERANCE_MM, generated_fillet
+
+    d = design_pair(**ROOT_END_RATED)
+    f = generated_fillet(d, d.pinion)
+    assert 0 < f.beta_critical - f.beta_root < 1e-15
+    fit = curves.fit_quintic_hermite(f.jet, f.beta_root, f.beta_form, FILLET_TOLERANCE_MM, breaks=(f.beta_critical,))
+    assert np.diff(fit.spline.knots).min() > 1e-9 * (f.beta_form - f.beta_root)
+    for w in d.wheels:   # every knot interval well above OCC's resolution
+        for s in wheel_profile(d, w).segments:
+            if isinstance(s, BSpline):
+                assert np.diff(s.knots).min() > 1e-9 * (s.knots[-1] - s.knots[0]), (w.name, s.knots)
+
+
 @pytest.mark.parametrize("inputs", [{}, {"PinionTeeth": 8}, {"PinionTeeth": 40, "GearTeeth": 400}])
 def test_the_fillet_has_a_knot_where_the_root_is_rated(inputs):
     """At a knot the spline is the curve to the second derivative: at the fillet's

@@ -117,7 +117,8 @@ def fit_quintic_hermite(jet: CurveJet, t0: float, t1: float, tolerance_mm: float
     again, fewer where they can be (``_spread_knots``). ``breaks``, parameters
     inside (t0, t1), stay knots: there the spline is exact to the second derivative.
     """
-    ends = np.array([t0, *sorted(t for t in breaks if t0 < t < t1), t1], dtype=float)
+    near = _NEAR_END * (t1 - t0)   # a break this close to an end is that end
+    ends = np.array([t0, *sorted(t for t in breaks if t0 + near < t < t1 - near), t1], dtype=float)
     knots, bounds = _halved_knots(jet, ends, tolerance_mm, samples_per_segment, max_segments)
     knots, bounds = _spread_knots(jet, knots, bounds, ends, tolerance_mm, samples_per_segment)
     return Fit(_hermite_spline(jet, knots), float(bounds.max()), len(knots) - 1)
@@ -193,6 +194,9 @@ class _Piece:
 
 
 _SPREAD_MARGIN = 0.1
+# of the parameter range: OCC refuses knots closer than its resolution (found by the soak:
+# a fillet's rated point 2e-16 rad from its root end)
+_NEAR_END = 1e-9
 _FIRST_SEGMENTS = 4
 
 

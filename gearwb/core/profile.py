@@ -261,10 +261,11 @@ def _check_buildable(w: WheelDesign, form_radius: float, tip_angle: float) -> No
         raise GearGeometryError(f"{w.name}: the teeth come to a point below the tip circle "
                                 f"(tip thickness {w.tip_thickness:.4f} mm); reduce the profile "
                                 "shift or the addendum")
-    if form_radius >= w.tip_radius:
+    # an involute shorter than its own fit tolerance is none (and would give OCC knots too close)
+    if form_radius >= w.tip_radius - INVOLUTE_TOLERANCE_MM:
         raise GearGeometryError(f"{w.name}: the root fillet reaches the tip circle "
                                 f"({form_radius:.4f} >= {w.tip_radius:.4f} mm): no involute flank "
-                                "is left")
+                                "is left; raise the addendum or the profile shift, or lower RootFilletFactor")
 
 
 def _check_fillet_in_tooth(upper_fillet: BSpline, w: WheelDesign) -> None:
