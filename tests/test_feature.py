@@ -435,3 +435,15 @@ def test_a_fillet_rated_at_its_root_end_builds(doc):
     segments = len(wheel_profile(d, d.pinion).segments)
     assert pair.PinionSketch.GeometryCount == 4 + 3 * segments and pair.PinionSketch.Shape.isClosed()
     assert pair.Status == "Error" and any("contact-ratio" in f for f in pair.Findings)
+
+
+def test_wheels_moved_out_of_mesh_are_an_error_not_a_traceback(doc):
+    """Found by the soak: at 0.5 deg and BacklashBy CentreDistance the wheels are moved
+    out of reach (contact ratio -14); the live mesh check raised and the pair broke."""
+    from test_mesh_check import APART
+
+    pair = gearwb.make_spur_gear_pair(doc, MakeSolids=False, **APART)
+    doc.recompute()
+    assert all(o.State == ["Up-to-date"] for o in doc.Objects), [(o.Name, o.State) for o in doc.Objects]
+    assert pair.Status == "Error" and any(f.startswith("error: contact-ratio") for f in pair.Findings)
+    assert pair.MeasuredContactRatio == 0

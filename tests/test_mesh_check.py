@@ -119,6 +119,21 @@ def test_the_two_passes_find_what_every_sample_finds_on_random_designs(inputs):
     assert two_passes == every_sample, inputs
 
 
+# found by the soak: the backlash model at 0.5 deg moves the wheels so far apart that the
+# contact ratio comes out negative; the check took no tooth at all and raised
+APART = dict(Module=3.3762464335275215, PressureAngle=0.5, PinionTeeth=60, GearTeeth=2000,
+             AddendumFactor=1.1033498122006562, DedendumFactor=1.3477227991314176, RootFilletFactor=0.0,
+             PinionProfileShift=0.014046550140858205, GearProfileShift=0.9481153744978472,
+             BacklashBy="CentreDistance")
+
+
+def test_wheels_that_never_reach_each_other_touch_nowhere():
+    d, m = fast_check(steps=24, **APART)
+    assert d.contact_ratio < 0 and d.centre_distance > d.pinion.tip_radius + d.gear.tip_radius
+    assert all(s.pairs_in_contact == 0 for s in m.steps) and not m.overlaps
+    assert all(math.isnan(r) for r in m.pinion_contact_span_mm + m.gear_contact_span_mm)
+
+
 def start_of_active_profile(d, wheel, mate):
     """Where the mate's tip meets the wheel's flank: the end of the path of contact,
     sqrt(rb^2 + (a_w sin a_w - sqrt(ra_mate^2 - rb_mate^2))^2)."""

@@ -134,7 +134,9 @@ def _gaps(d: PairDesign, gear: ToothShape, curves: np.ndarray, pinion_angles: np
     curves x samples, 330 kB) cost more in page faults than in arithmetic."""
     z1, z2 = d.pinion.teeth, d.gear.teeth
     pitch1, pitch2 = 2 * math.pi / z1, 2 * math.pi / z2
-    reach = math.ceil(d.contact_ratio / 2 + 1)   # pitches from the pitch point that can touch
+    # pitches from the pitch point that can touch; at least one either side, as a contact
+    # ratio far below 1 can come out negative (found by the soak: -14 at 0.5 deg)
+    reach = max(math.ceil(d.contact_ratio / 2 + 1), 1)
     turn = pinion_angles[:, None] + np.arange(-reach, reach + 1)[None, :] * pitch1   # (steps, teeth)
     gear_angle = gear_turn_rad(z2) - pinion_angles * z1 / z2
     coarse = _coarse_samples(curves.shape[1])
@@ -229,7 +231,8 @@ def _touch(per_curve: np.ndarray, sample: np.ndarray, gear_rho: np.ndarray, curv
     it is and that sample's radius from the gear's centre (steps, teeth, curves)."""
     per_tooth = per_curve.min(axis=2)
     least = per_tooth.min(axis=1)
-    touching = per_tooth <= least[:, None] + tol_rad                    # (steps, teeth)
+    # (steps, teeth); none where no pinion curve reaches inside the gear's tip circle
+    touching = (per_tooth <= least[:, None] + tol_rad) & (per_tooth < OUTSIDE)
     curve = np.argmin(per_curve, axis=2)                                # where each pair is closest
     at = np.take_along_axis(sample, curve[..., None], 2)[..., 0]
     pinion_rho = np.hypot(curves[curve, at, 0], curves[curve, at, 1])
