@@ -117,7 +117,8 @@ def test_the_two_passes_find_what_every_sample_finds_on_random_designs(inputs):
         patch.setattr(mesh_kinematics, "COARSE_STRIDE", 1)
         every_sample = mesh_check_curves(d, *profiles, 24)
     # open: on an overlapping 6/32 pinion (m 1, 17 deg, x -0.375, k 1.25) hypothesis found the
-    # passes differ in the overlap's depth and contact span (an overlap error either way)
+    # passes differ: a flank dips inside the gear's tip circle only between two first-pass
+    # samples, which the first pass does not see (clearance 11 against 7 um; an overlap error either way)
     assume(not every_sample.overlaps)
     assert two_passes == every_sample, inputs
 
