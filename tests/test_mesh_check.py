@@ -83,11 +83,18 @@ def test_a_one_pitch_cycle_mirrors_its_first_half_exactly(name, steps):
     assert one.max_overlap_depth_mm == pytest.approx(two.max_overlap_depth_mm, abs=1e-9)
 
 
-@pytest.mark.parametrize("name", sorted(DESIGNS))
+# found by hypothesis: an overlapping pinion flank's room dips sharply between two first-pass
+# samples (where it passes the gear's fillet) and that dip is not the least the first pass sees
+TWO_PASS_DESIGNS = {**DESIGNS, "room dips between first-pass samples, 6/32": dict(
+    Module=1, PressureAngle=17, PinionTeeth=6, GearTeeth=32, PinionProfileShift=-0.37548828125,
+    AddendumFactor=1.248046875, RootFilletFactor=0.109375, BacklashSource="Model")}
+
+
+@pytest.mark.parametrize("name", sorted(TWO_PASS_DESIGNS))
 def test_the_two_passes_find_what_every_sample_finds(name, monkeypatch):
     """The check's first pass takes every fourth sample to find where the least
     room lies; a first pass of every sample must give the very same mesh."""
-    d = gearwb.design_pair(**DESIGNS[name])
+    d = gearwb.design_pair(**TWO_PASS_DESIGNS[name])
     profiles = wheel_profile(d, d.pinion), wheel_profile(d, d.gear)
     two_passes = mesh_check_curves(d, *profiles, 60)
     monkeypatch.setattr(mesh_kinematics, "COARSE_STRIDE", 1)
@@ -116,11 +123,13 @@ def test_the_two_passes_find_what_every_sample_finds_on_random_designs(inputs):
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(mesh_kinematics, "COARSE_STRIDE", 1)
         every_sample = mesh_check_curves(d, *profiles, 24)
-    # open: on an overlapping 6/32 pinion (m 1, 17 deg, x -0.375, k 1.25) hypothesis found the
-    # passes differ: a flank dips inside the gear's tip circle only between two first-pass
-    # samples, which the first pass does not see (clearance 11 against 7 um; an overlap error either way)
-    assume(not every_sample.overlaps)
-    assert two_passes == every_sample, inputs
+    assert two_passes.overlap_steps == every_sample.overlap_steps, inputs
+    # where a pinion point lies deep inside a gear tooth (an overlap of more than the tooth's
+    # half-thickness), its room each way is a gear pitch off on one side of the tooth's centre
+    # line, and the passes may take either: the play and contact of a pair that cannot be
+    # assembled (4 of 8,151 overlapping random checks offline; none of 24,103 without overlap)
+    if not every_sample.overlaps:
+        assert two_passes == every_sample, inputs
 
 
 # found by the soak: the backlash model at 0.5 deg moves the wheels so far apart that the

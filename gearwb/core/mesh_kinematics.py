@@ -130,9 +130,10 @@ def _refined_min(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def _gaps(d: PairDesign, gear: ToothShape, curves: np.ndarray, pinion_angles: np.ndarray) -> _Gaps:
     """The free turns and overlaps at each pinion angle, in two passes: every
     COARSE_STRIDE-th sample of each curve finds where its least room (each way)
-    and its nearest approach to the gear's centre lie, then the samples in a
-    window about each are worked out. Arrays of every sample (steps x teeth x
-    curves x samples, 330 kB) cost more in page faults than in arithmetic."""
+    and its nearest approach to the gear's centre lie (and a second dip of room,
+    where a curve has one), then the samples in a window about each are worked
+    out. Arrays of every sample (steps x teeth x curves x samples, 330 kB) cost
+    more in page faults than in arithmetic."""
     z1, z2 = d.pinion.teeth, d.gear.teeth
     pitch1, pitch2 = 2 * math.pi / z1, 2 * math.pi / z2
     # pitches from the pitch point that can touch; at least one either side, as a contact
@@ -150,28 +151,76 @@ def _gaps(d: PairDesign, gear: ToothShape, curves: np.ndarray, pinion_angles: np
     step, tooth, curve = rows
     c, s = np.cos(turn[step, tooth])[:, None], np.sin(turn[step, tooth])[:, None]
     first = _rooms(d, gear, x[rows], y[rows], gear_angle[step], pitch2)
-    # the windows about the first pass's nearest approach (where a tip may reach the
-    # root), least room turning counter-clockwise and least room clockwise: one pass
-    least_at = np.stack([np.argmin(v, axis=-1) for v in (first.gear_rho, first.lower, first.upper)])
-    first_of = np.clip(coarse[least_at] - WINDOW_HALF, 0, curves.shape[1] - 2 * WINDOW_HALF - 1)
-    index = first_of[..., None] + np.arange(2 * WINDOW_HALF + 1)                 # (3, rows, window)
-    wx, wy = (v.reshape(-1, index.shape[-1])
-              for v in _from_gear_centre(curves[curve[:, None], index], c, s, d.centre_distance))
-    windows = _rooms(d, gear, wx, wy, np.tile(gear_angle[step], 3), pitch2)
-    deepest = np.maximum(first.depth, windows.depth.reshape(3, -1).max(axis=0))
+    window = _windows(first, coarse, curves.shape[1])
+    wx, wy = _from_gear_centre(curves[curve[window.row, None], window.index], c[window.row], s[window.row],
+                               d.centre_distance)
+    rooms = _rooms(d, gear, wx, wy, gear_angle[step[window.row]], pitch2)
+    deepest = first.depth.copy()
+    np.maximum.at(deepest, window.row, rooms.depth)
     tol = CONTACT_TOL_MM / d.gear.working_pitch_radius
     ways = []
-    for k, room in ((1, windows.lower), (2, windows.upper)):
-        in_window = slice(k * len(step), (k + 1) * len(step))
-        least, at = _refined_min(room[in_window])
+    for part, room in zip(window.ways, (rooms.lower, rooms.upper)):
+        least, at = _refined_min(room[part])
+        best = _least_per_row(window.row[part], least)
         per_curve = np.full(turn.shape + curves.shape[:1], OUTSIDE)
         sample, gear_rho = np.zeros(per_curve.shape, dtype=int), np.zeros(per_curve.shape)
-        per_curve[rows], sample[rows] = least, np.take_along_axis(index[k], at[:, None], 1)[:, 0]
-        gear_rho[rows] = np.take_along_axis(windows.gear_rho[in_window], at[:, None], 1)[:, 0]
+        per_curve[rows] = least[best]
+        sample[rows] = np.take_along_axis(window.index[part], at[:, None], 1)[best, 0]
+        gear_rho[rows] = np.take_along_axis(rooms.gear_rho[part], at[:, None], 1)[best, 0]
         ways.append(_touch(per_curve, sample, gear_rho, curves, tol, d.gear.tip_radius))
     depth = np.zeros(len(pinion_angles))
     np.maximum.at(depth, step, deepest)                                  # each step's deepest overlap
     return _Gaps(ways[0], ways[1], depth)
+
+
+@dataclass(frozen=True)
+class _Windows:
+    """The second pass's windows of samples: the row (a curve at a step) each is
+    of and its samples; first those about the nearest approach to the gear's centre
+    (where a tip may reach the root), then those about a dip of room each way."""
+    row: np.ndarray            # (windows,)
+    index: np.ndarray          # (windows, samples)
+    ways: tuple[slice, slice]  # the windows about a dip counter-clockwise; clockwise
+
+
+def _windows(first: _Rooms, coarse: np.ndarray, samples: int) -> _Windows:
+    """The windows about each row's nearest approach and least room each way in
+    the first pass ``first`` (its samples ``coarse`` of ``samples``), and about a
+    second dip of room in the few rows that have one: a flank's room can dip
+    sharply where it passes the gear's fillet, between two first-pass samples, in a
+    dip that is not the least of the first pass (found by hypothesis on overlapping pairs)."""
+    every_row = np.arange(len(first.depth))
+    row, about, ends = [every_row], [np.argmin(first.gear_rho, axis=-1)], [len(every_row)]
+    for room in (first.lower, first.upper):
+        least, second = _two_least_dips(room)
+        again = np.nonzero(second >= 0)[0]
+        row += [every_row, again]
+        about += [least, second[again]]
+        ends.append(ends[-1] + len(every_row) + len(again))
+    start = np.clip(coarse[np.concatenate(about)] - WINDOW_HALF, 0, samples - 2 * WINDOW_HALF - 1)
+    return _Windows(np.concatenate(row), start[:, None] + np.arange(2 * WINDOW_HALF + 1),
+                    (slice(ends[0], ends[1]), slice(ends[1], ends[2])))
+
+
+def _two_least_dips(room: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The first-pass samples of the least and the second least local minimum of
+    each row of ``room`` (rows, samples) that lie inside the gear's tip circle
+    (-1 where a row has no second; the least is the row's least room)."""
+    not_dip = room >= OUTSIDE
+    not_dip[:, 1:] |= room[:, 1:] > room[:, :-1]
+    not_dip[:, :-1] |= room[:, :-1] > room[:, 1:]
+    ranked, row = np.where(not_dip, np.inf, room), np.arange(len(room))
+    least = np.argmin(room, axis=-1)
+    ranked[row, least] = np.inf
+    second = np.argmin(ranked, axis=-1)
+    return least, np.where(ranked[row, second] < np.inf, second, -1)
+
+
+def _least_per_row(of_row: np.ndarray, least: np.ndarray) -> np.ndarray:
+    """For windows of rows ``of_row`` (every row at least once), with
+    least rooms ``least``: the window of each row with the least room (the first on a tie)."""
+    order = np.lexsort((least, of_row))
+    return order[np.diff(of_row[order], prepend=-1) != 0]
 
 
 def _coarse_samples(samples: int) -> np.ndarray:
