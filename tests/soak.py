@@ -2,17 +2,22 @@
 feature in one document, saving and reopening it every 100 steps. Every
 outcome must be valid geometry agreeing with the design core (measured tip and
 root radii, centre distance) or a clear error with the last good geometry
-kept; the process's memory must not keep growing.
+kept; the process's memory must not keep growing: every PROBE_EVERY steps the
+pair goes back to its defaults and the heap's live bytes are read there, the
+same pair each time (the resident size keeps the high-water mark of the
+largest wheel built so far, which glibc does not hand back: not a leak).
 
     bash run.sh soak [N] [--seed S] [--solids]   (N defaults to 1,000)
 
 Prints the counts, the slowest recompute with its inputs, and the peak memory;
-exits 1 on any failure. tests/test_soak.py runs it with N = 200.
+exits 1 on any failure. tests/test_soak.py runs it with N = 1,000.
 """
 from __future__ import annotations
 
 import argparse
 import collections
+import ctypes
+import gc
 import math
 import os
 import random
@@ -34,7 +39,8 @@ from gearwb.core.profile import wheel_profile
 
 SAVE_EVERY = 100
 MOVE_EVERY = 7
-MEMORY_GROWTH_LIMIT_MB = 200.0
+PROBE_EVERY = 25
+MEMORY_GROWTH_LIMIT_MB = 20.0
 SIZE_TOL_MM = 1e-6
 SHIFTS = (-1.0, 1.5)
 
@@ -82,6 +88,21 @@ def rss_mb() -> float:
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
 
 
+class _MallInfo2(ctypes.Structure):
+    _fields_ = [(name, ctypes.c_size_t) for name in
+                ("arena", "ordblks", "smblks", "hblks", "hblkhd", "usmblks", "fsmblks", "uordblks", "fordblks",
+                 "keepcost")]
+
+
+def live_heap_mb() -> float:
+    """The bytes malloc has handed out and not had back (glibc's mallinfo2: the
+    arena's chunks in use and the mapped ones), in MB."""
+    libc = ctypes.CDLL(None)
+    libc.mallinfo2.restype = _MallInfo2
+    info = libc.mallinfo2()
+    return (info.uordblks + info.hblkhd) / 2**20
+
+
 def radii(sketch) -> tuple[float, float]:
     """(largest, smallest) distance of the outline's vertices from the wheel's
     centre: the tip arcs end on the tip circle, the root arcs and fillets on the
@@ -123,7 +144,9 @@ class Soak:
         self.counts: collections.Counter = collections.Counter()
         self.failures: list[str] = []
         self.slowest = (0.0, {})
-        self.memory: list[float] = []
+        self.heap_mb: list[float] = []        # at each probe
+        self.objects: list[int] = []
+        self.peak_rss_mb = 0.0
         self.folder = tempfile.mkdtemp(prefix="gearwb-soak-")
         self.doc = App.newDocument("soak")
         self.pair = gearwb.make_spur_gear_pair(self.doc, MakeSolids=solids)
@@ -222,29 +245,42 @@ class Soak:
             if n % SAVE_EVERY == 0 or n == self.steps:
                 self.save_and_reopen(n)
             if n % 10 == 0:
-                self.memory.append(rss_mb())
+                self.peak_rss_mb = max(self.peak_rss_mb, rss_mb())
+            if n % PROBE_EVERY == 0:
+                self.probe()
         App.closeDocument(self.doc.Name)
         took = time.perf_counter() - start
-        growth = self.memory_growth_mb()
+        growth, objects = self.growth_over_second_half(self.heap_mb), self.growth_over_second_half(self.objects)
         print(f"soak: {self.steps} steps in {took:.1f} s")
         for what, count in sorted(self.counts.items()):
             print(f"  {what:34} {count}")
         print(f"  slowest recompute: {self.slowest[0] * 1e3:.0f} ms for {self.slowest[1]}")
-        print(f"  peak memory: {max(self.memory, default=rss_mb()):.0f} MB; growth over the second half "
-              f"{growth:.1f} MB")
+        print(f"  peak resident memory: {self.peak_rss_mb:.0f} MB; live heap at the defaults grew "
+              f"{growth:.1f} MB over the second half, Python's objects by {objects:.0f}")
         if growth > MEMORY_GROWTH_LIMIT_MB:
-            self.failures.append(f"memory keeps growing: {growth:.1f} MB over the second half")
+            self.failures.append(f"memory keeps growing: the live heap grew {growth:.1f} MB over the second half")
         for f in self.failures:
             print("  FAILED " + f)
         return 1 if self.failures else 0
 
-    def memory_growth_mb(self) -> float:
-        """Memory at the end of the run less memory at its middle: caches and the
-        first big wheels are in by then, so what grows after is a leak."""
-        if len(self.memory) < 4:
+    def probe(self) -> None:
+        """The live heap and the count of Python's objects with the pair at its
+        defaults: the same pair each time, so what grows between probes is kept."""
+        for spec in INPUTS:
+            setattr(self.pair, spec.name, spec.default)
+        self.doc.recompute()
+        gc.collect()
+        self.heap_mb.append(live_heap_mb())
+        self.objects.append(len(gc.get_objects()))
+
+    @staticmethod
+    def growth_over_second_half(probes: list) -> float:
+        """The least of the last three probes less the least of three about the
+        middle: caches are in by then, so what grows after is a leak."""
+        if len(probes) < 4:
             return 0.0
-        half = len(self.memory) // 2
-        return min(self.memory[-3:]) - min(self.memory[half - 1:half + 2])
+        half = len(probes) // 2
+        return min(probes[-3:]) - min(probes[half - 1:half + 2])
 
 
 def main(argv: list[str] | None = None) -> int:
