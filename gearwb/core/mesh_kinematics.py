@@ -11,10 +11,11 @@ sampled on every curve that can enter the gear, refined by a parabola through
 the three samples about the least one, with the outline's exact crossings of
 the gear's tip circle (where the gear's tip corner touches) added. The samples
 are worked out in two passes (``_gaps``): every fourth finds where the least
-lies, then those about it; on 395 designs, shifted, undercut and overlapping
-among them, the result is the same to the last bit as from every sample, in
-half the time or less (one overlapping 6/32 pair differs: a flank dips inside
-the gear's tip circle only between two first-pass samples). A pinion
+lies (and a second dip, where there is one), then those about it; on 395
+designs, shifted, undercut and overlapping among them, and on 24,103 random
+checks without overlap, the result is the same to the last bit as from every
+sample, in half the time or less (a few grossly overlapping ones differ, where
+a pinion point lies past a gear tooth's centre line). A pinion
 point inside a gear tooth is an overlap; its angular depth times its radius is
 the overlap's depth. A one-pitch cycle is worked out on its first half and
 mirrored (``_mirrored``). Lengths in mm, angles in radians.
