@@ -130,7 +130,7 @@ def test_a_break_at_an_end_of_the_fit_is_that_end():
     f = generated_fillet(d, d.pinion)
     # the rated point comes out at the root end or the next double above it, by the platform's numpy
     assert 0 <= f.beta_critical - f.beta_root < 1e-15
-    next_above_root = np.nextafter(f.beta_root, 0.0)
+    next_above_root = np.nextafter(f.beta_root, f.beta_form)   # the next double inside the fit's range
     fit = curves.fit_quintic_hermite(f.jet, f.beta_root, f.beta_form, FILLET_TOLERANCE_MM, breaks=(next_above_root,))
     assert np.diff(fit.spline.knots).min() > 1e-9 * (f.beta_form - f.beta_root)
     for w in d.wheels:   # every knot interval well above OCC's resolution
