@@ -213,27 +213,36 @@ def distance_bounds(jet: CurveJet, a: Array, b: Array, samples: int) -> Array:
     """
     s = (np.arange(samples) + 0.5) / samples
     t = (a[:, None] + (b - a)[:, None] * s).ravel()
-    # one evaluation of the jet for the samples and both ends: a call's cost is mostly numpy's overhead
-    jets = jet(np.concatenate([t, a, b]))
+    # one evaluation of the jet for the samples and both ends: a call's cost is mostly numpy's
+    # overhead, and so is each operation: the plane's vectors are taken as complex numbers
+    f, d1, d2 = (as_complex(v) for v in jet(np.concatenate([t, a, b])))
     n, m = t.size, a.size
-    f, d1, d2 = (v[:n] for v in jets)
-    at_a = tuple(v[n:n + m] for v in jets)
-    at_b = tuple(v[n + m:] for v in jets)
-    poles = _hermite_poles(at_a, at_b, (b - a)[:, None])  # type: ignore[arg-type]
-    e = np.einsum("si,kid->ksd", bernstein(5, s), poles).reshape(-1, 2) - f
-    speed = np.linalg.norm(d1, axis=1)
-    tangent = d1 / speed[:, None]
-    along = np.abs(np.sum(e * tangent, axis=1))
-    across = np.abs(e[:, 0] * tangent[:, 1] - e[:, 1] * tangent[:, 0])
-    curvature = np.abs(d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]) / speed**3
-    bound = np.minimum(np.linalg.norm(e, axis=1), across + curvature * along**2 / 2)
+    poles = _hermite_poles((f[n:n + m], d1[n:n + m], d2[n:n + m]), (f[n + m:], d1[n + m:], d2[n + m:]),
+                           b - a)
+    e = (poles @ bernstein(5, s).T).ravel() - f[:n]
+    f, d1, d2 = f[:n], d1[:n], d2[:n]
+    speed = np.abs(d1)
+    e_frame = e * np.conj(d1) / speed        # e in the frame of the tangent: along + i across
+    curvature = np.abs((np.conj(d1) * d2).imag) / speed**3
+    bound = np.minimum(np.abs(e), np.abs(e_frame.imag) + curvature * e_frame.real**2 / 2)
     return bound.reshape(len(a), samples).max(axis=1)
 
 
+def as_complex(rows: Array) -> Array:
+    """(n, 2) rows of x and y as the n complex numbers x + iy (a view where it can be)."""
+    return np.ascontiguousarray(rows, dtype=float).view(complex)[:, 0]
+
+
+def as_rows(z: Array) -> Array:
+    """Complex numbers x + iy (n,) as (n, 2) rows of x and y (a view where it can be)."""
+    return np.ascontiguousarray(z, dtype=complex).view(float).reshape(-1, 2)
+
+
 def _hermite_poles(start: tuple[Array, Array, Array], end: tuple[Array, Array, Array], h: Array) -> Array:
-    """(segments, 6, 2): the Bezier poles of quintic Hermite segments, from the
-    curve's jet (point, first and second derivative, each (segments, 2)) at the
-    start and at the end of each, and the segments' parameter lengths h (segments, 1)."""
+    """(segments, 6): the Bezier poles (complex, x + iy) of quintic Hermite
+    segments, from the curve's jet (point, first and second derivative, each
+    (segments,) complex) at the start and at the end of each, and the segments'
+    parameter lengths h (segments,)."""
     (p0, d0, dd0), (p5, d5, dd5) = start, end
     p1 = p0 + h * d0 / 5
     p2 = p0 + 2 * h * d0 / 5 + h * h * dd0 / 20
@@ -243,8 +252,8 @@ def _hermite_poles(start: tuple[Array, Array, Array], end: tuple[Array, Array, A
 
 
 def _hermite_spline(jet: CurveJet, knots: Array) -> BSpline:
-    f, d1, d2 = jet(knots)
-    segments = _hermite_poles((f[:-1], d1[:-1], d2[:-1]), (f[1:], d1[1:], d2[1:]), np.diff(knots)[:, None])
-    poles = np.vstack([segments[:, :5].reshape(-1, 2), f[-1:]])
+    f, d1, d2 = (as_complex(v) for v in jet(knots))
+    segments = _hermite_poles((f[:-1], d1[:-1], d2[:-1]), (f[1:], d1[1:], d2[1:]), np.diff(knots))
+    poles = as_rows(np.append(segments[:, :5].ravel(), f[-1]))
     mults = (6,) + (5,) * (len(knots) - 2) + (6,)
     return BSpline(5, poles, knots.astype(float), mults)

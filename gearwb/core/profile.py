@@ -25,7 +25,7 @@ import math
 from dataclasses import dataclass, fields
 import numpy as np
 
-from .curves import MIRROR_X, Arc, BSpline, CurveJet, Fit, Segment, fit_quintic_hermite, rotation
+from .curves import MIRROR_X, Arc, BSpline, CurveJet, Fit, Segment, as_rows, fit_quintic_hermite
 from .model import PairDesign, WheelDesign
 from .errors import GearGeometryError
 from .grid_search import first_crossing
@@ -34,7 +34,6 @@ from .involute import inv
 INVOLUTE_TOLERANCE_MM = 1e-6   # as a distance from the exact curve
 CRITICAL_TANGENT_ANGLE = math.pi / 6   # ISO 6336-3's root section, external gears
 FILLET_TOLERANCE_MM = 1e-5
-_J = np.array([[0.0, -1.0], [1.0, 0.0]])  # a quarter turn
 
 
 @dataclass(frozen=True)
@@ -101,8 +100,8 @@ def generated_fillet(d: PairDesign, w: WheelDesign) -> GeneratedFillet:
     rack = rack_for(d, w)
     thinning_turn = w.thinning / (2 * w.pitch_radius)
     # the fillet is generated in the frame where the space it cuts is centred on +Y
-    to_tooth_frame = rotation(-(math.pi / 2 - math.pi / w.teeth) - thinning_turn)
-    fillet = _fillet_jet(rack, to_tooth_frame)
+    to_tooth_frame_rad = -(math.pi / 2 - math.pi / w.teeth) - thinning_turn
+    fillet = _fillet_jet(rack, to_tooth_frame_rad)
     beta_root = -math.pi / 2
     beta_flank = -rack.pressure_angle
     undercut = rack.flank_tangency_height < -w.pitch_radius * math.sin(rack.pressure_angle) ** 2
@@ -184,51 +183,51 @@ def _roll_angle(radius: float, base_radius: float) -> float:
 
 def _involute_jet(base_radius: float, base_point_angle: float) -> CurveJet:
     """The upper flank: the involute unwinding clockwise from the base point at
-    polar angle ``base_point_angle``, in its roll angle t."""
-    turn = rotation(base_point_angle) @ MIRROR_X
-
+    polar angle ``base_point_angle``, in its roll angle t. As complex numbers
+    (x + iy): the involute r_b (1 - it) e^(it), mirrored in X and turned to the
+    base point, is (1 + it) w with w = r_b e^(i(base_point_angle - t)); its
+    derivatives t w and (1 - it) w."""
     def jet(t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        c, s = np.cos(t), np.sin(t)
-        f = base_radius * np.stack([c + t * s, s - t * c], axis=1)
-        d1 = base_radius * np.stack([t * c, t * s], axis=1)
-        d2 = base_radius * np.stack([c - t * s, s + t * c], axis=1)
-        return f @ turn.T, d1 @ turn.T, d2 @ turn.T
+        w = base_radius * np.exp(1j * (base_point_angle - t))
+        it = 1j * t
+        return as_rows(w + it * w), as_rows(t * w), as_rows(w - it * w)
 
     return jet
 
 
-def _fillet_jet(rack: RackCutter, to_tooth_frame: np.ndarray) -> CurveJet:
+def _fillet_jet(rack: RackCutter, frame_angle_rad: float) -> CurveJet:
     """The trochoid that the rack's tip fillet cuts, in the fillet's normal angle
-    beta (-90 deg at the root, -alpha where the fillet meets the flank).
+    beta (-90 deg at the root, -alpha where the fillet meets the flank), turned
+    by ``frame_angle_rad`` into the tooth's frame.
 
     The wheel turns by phi while the rack moves -r phi; a fillet point cuts where
     its normal passes through the pitch point, which gives
     phi(beta) = (u_c - v_c cot beta) / r. That holds for the fillet centre on
-    either side of the rolling line, unlike a parametrisation in phi.
+    either side of the rolling line, unlike a parametrisation in phi. As complex
+    numbers (x + iy), the point is q e^(-i phi) with q the fillet point in the
+    rack's frame: its derivatives follow by the product rule, i q being q turned
+    a quarter.
     """
     r, uc, vc, rho = rack.pitch_radius, rack.fillet_centre_u, rack.fillet_centre_v, rack.fillet_radius
+    frame = complex(math.cos(frame_angle_rad), math.sin(frame_angle_rad))
 
     def jet(beta: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        sb, cb = np.sin(beta), np.cos(beta)
-        phi = (uc - vc * cb / sb) / r
-        dphi = vc / (sb * sb) / r
-        ddphi = -2 * vc * cb / (sb**3) / r
-        q = np.stack([vc * cb / sb + rho * cb, r + vc + rho * sb], axis=1)
-        dq = np.stack([-vc / (sb * sb) - rho * sb, rho * cb], axis=1)
-        ddq = np.stack([2 * vc * cb / sb**3 - rho * cb, -rho * sb], axis=1)
-        jq, jdq = q @ _J.T, dq @ _J.T
-        d1 = dq - dphi[:, None] * jq
-        d2 = ddq - ddphi[:, None] * jq - 2 * dphi[:, None] * jdq - (dphi**2)[:, None] * q
-        f, d1, d2 = _rotate_rows(np.stack([q, d1, d2]), -phi) @ to_tooth_frame.T
-        return f, d1, d2
+        unit = np.exp(1j * beta)             # cos beta + i sin beta
+        cot = unit.real / unit.imag
+        csc2 = 1 / (unit.imag * unit.imag)
+        v_cot, on_circle = vc * cot, rho * unit
+        phi = (uc - v_cot) / r
+        dphi = (vc / r) * csc2
+        ddphi = -2 * cot * dphi
+        q = on_circle + (v_cot + 1j * (r + vc))
+        dq = 1j * on_circle - vc * csc2
+        ddq = 2 * v_cot * csc2 - on_circle
+        d1 = dq - 1j * (dphi * q)
+        d2 = ddq - 1j * (ddphi * q + 2 * dphi * dq) - dphi * dphi * q
+        turn = frame * np.exp(-1j * phi)
+        return as_rows(q * turn), as_rows(d1 * turn), as_rows(d2 * turn)
 
     return jet
-
-
-def _rotate_rows(v: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """Each row of v (..., n, 2) turned by its angle (n)."""
-    c, s = np.cos(angle), np.sin(angle)
-    return np.stack([c * v[..., 0] - s * v[..., 1], s * v[..., 0] + c * v[..., 1]], axis=-1)
 
 
 def _fillet_meets_involute(fillet: CurveJet, beta_root: float, beta_flank: float, base_radius: float,
