@@ -248,11 +248,11 @@ def _fillet_meets_involute(fillet: CurveJet, beta_root: float, beta_flank: float
     if len(crossing) == 0:
         raise GearGeometryError(f"{name}: the undercut removes the whole involute flank; "
                                 "raise the profile shift or the number of teeth")
-    lo, hi = betas[crossing[0]], betas[crossing[0] + 1]
-    for _ in range(80):
-        mid = (lo + hi) / 2
-        lo, hi = (mid, hi) if excess(mid)[0] < 0 else (lo, mid)
-    return (lo + hi) / 2
+    # refined on grids inside the first bracket: 64^-7 of it is below a double's spacing there
+    return first_crossing(excess, betas[crossing[0]], betas[crossing[0] + 1], rounds=_CROSSING_ROUNDS)
+
+
+_CROSSING_ROUNDS = 7
 
 
 def _check_buildable(w: WheelDesign, form_radius: float, tip_angle: float) -> None:
