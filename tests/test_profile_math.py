@@ -8,8 +8,14 @@ import numpy as np
 import pytest
 
 from gearwb import GearGeometryError, design_pair
-from gearwb.core.curves import Arc, BSpline, rotation
+from gearwb.core.curves import Arc, BSpline
 from gearwb.core.profile import INVOLUTE_TOLERANCE_MM, wheel_profile
+
+
+def rotation(angle_rad):
+    """The 2 x 2 matrix of a turn by ``angle_rad`` (for ``transformed``)."""
+    c, s = math.cos(angle_rad), math.sin(angle_rad)
+    return np.array([[c, -s], [s, c]])
 
 
 def outline(**inputs):

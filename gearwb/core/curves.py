@@ -12,11 +12,6 @@ import numpy as np
 Array = np.ndarray
 
 
-def rotation(angle_rad: float) -> Array:
-    c, s = math.cos(angle_rad), math.sin(angle_rad)
-    return np.array([[c, -s], [s, c]])
-
-
 MIRROR_X = np.array([[1.0, 0.0], [0.0, -1.0]])  # reflection in the X axis
 
 
@@ -220,7 +215,7 @@ def distance_bounds(jet: CurveJet, a: Array, b: Array, samples: int) -> Array:
     poles = _hermite_poles((f[n:n + m], d1[n:n + m], d2[n:n + m]), (f[n + m:], d1[n + m:], d2[n + m:]),
                            b - a)
     e = (poles @ bernstein(5, s).T).ravel() - f[:n]
-    f, d1, d2 = f[:n], d1[:n], d2[:n]
+    d1, d2 = d1[:n], d2[:n]
     speed = np.abs(d1)
     e_frame = e * np.conj(d1) / speed        # e in the frame of the tangent: along + i across
     curvature = np.abs((np.conj(d1) * d2).imag) / speed**3
