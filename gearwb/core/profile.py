@@ -29,7 +29,7 @@ from .curves import MIRROR_X, Arc, BSpline, CurveJet, Fit, Segment, as_rows, fit
 from .model import PairDesign, WheelDesign
 from .errors import GearGeometryError
 from .grid_search import first_crossing
-from .involute import inv
+from .involute import inv, inv_at_radius
 
 INVOLUTE_TOLERANCE_MM = 1e-6   # as a distance from the exact curve
 CRITICAL_TANGENT_ANGLE = math.pi / 6   # ISO 6336-3's root section, external gears
@@ -142,7 +142,7 @@ def wheel_profile(d: PairDesign, w: WheelDesign) -> ToothProfile:
     require_involute_flank(w)
     form_point = fillet(np.array([beta_flank]))[0][0]
     form_radius = float(np.hypot(*form_point))
-    tip_angle = base_point_angle - float(inv(math.acos(w.base_radius / w.tip_radius)))
+    tip_angle = base_point_angle - float(inv_at_radius(w.tip_radius, w.base_radius))
     _check_buildable(w, form_radius, tip_angle)
 
     t_form = _roll_angle(form_radius, w.base_radius)

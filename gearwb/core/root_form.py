@@ -15,7 +15,7 @@ import numpy as np
 
 from .errors import GearGeometryError
 from .grid_search import least_value
-from .involute import inv
+from .involute import inv, inv_at_radius
 from .load_result import RootSection
 from .model import PairDesign, WheelDesign
 from .profile import GeneratedFillet, generated_fillet
@@ -86,7 +86,7 @@ def lewis_factor(d: PairDesign, w: WheelDesign, fillet: GeneratedFillet | None =
         return _parabola_parameter(root.jet(beta)[0], vertex)
 
     def on_flank(radius: np.ndarray) -> np.ndarray:
-        angle = w.base_point_angle - inv(np.arccos(w.base_radius / radius))
+        angle = w.base_point_angle - inv_at_radius(radius, w.base_radius)
         return _parabola_parameter(np.stack([radius * np.cos(angle), radius * np.sin(angle)], axis=1), vertex)
 
     form_radius = float(np.hypot(*root.jet(np.array([root.beta_form]))[0][0]))
