@@ -21,7 +21,7 @@ from .core.mesh_kinematics import FINE_STEPS
 from .core.mesh_result import MeshCheck
 from .core.model import PairDesign, WheelDesign
 
-__version__ = "0.8.2"
+__version__ = "0.8.3"
 
 __all__ = [
     "BacklashBy", "Candidate", "design_for", "BacklashSource", "Finding", "GearError", "GearExportError",
