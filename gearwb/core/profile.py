@@ -29,7 +29,7 @@ from .curves import MIRROR_X, Arc, BSpline, CurveJet, Fit, Segment, as_rows, fit
 from .model import PairDesign, WheelDesign
 from .errors import GearGeometryError
 from .grid_search import first_crossing
-from .involute import inv, inv_at_radius
+from .involute import inv_at_radius
 
 INVOLUTE_TOLERANCE_MM = 1e-6   # as a distance from the exact curve
 CRITICAL_TANGENT_ANGLE = math.pi / 6   # ISO 6336-3's root section, external gears
@@ -237,10 +237,10 @@ def _fillet_meets_involute(fillet: CurveJet, beta_root: float, beta_flank: float
     def excess(beta: float | np.ndarray) -> np.ndarray:
         p = fillet(np.atleast_1d(beta))[0]
         radius = np.hypot(p[:, 0], p[:, 1])
-        alpha_r = np.arccos(np.clip(base_radius / radius, -1, 1))
         # > 0 where the fillet lies outside the involute (more tooth), < 0 where it cuts in
         return np.where(radius >= base_radius,
-                        np.arctan2(p[:, 1], p[:, 0]) - (base_point_angle - inv(alpha_r)), -1.0)
+                        np.arctan2(p[:, 1], p[:, 0]) - (base_point_angle - inv_at_radius(radius, base_radius)),
+                        -1.0)
 
     betas = np.linspace(beta_root, beta_flank, 2001)
     g = excess(betas)
