@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from gearwb import GearGeometryError, design_pair
-from gearwb.core.curves import Arc, BSpline
+from gearwb.core.curves import Arc, BSpline, bernstein
+from gearwb.core.involute import inv_at_radius
 from gearwb.core.profile import INVOLUTE_TOLERANCE_MM, wheel_profile
 
 
@@ -161,3 +162,33 @@ def test_the_fillet_has_a_knot_where_the_root_is_rated(inputs):
         knot_points = upper_fillet.evaluate(upper_fillet.knots)
         nearest = knot_points[np.argmin(np.hypot(*(knot_points - point).T))]
         assert np.hypot(*(nearest - point)) < 1e-12, w.name
+
+
+def test_bernstein_is_the_binomial_basis_with_vanders_very_products():
+    """The Bernstein basis of every degree the profile uses, against the textbook
+    C(p, k) s^k (1 - s)^(p - k): equal to the bit to the products np.vander makes
+    (the fitted poles, and so the built outlines, depend on them), and a partition of unity."""
+    s = np.linspace(0, 1, 2001)
+    for degree in (1, 3, 5, 7):
+        got = bernstein(degree, s)
+        binom = np.array([math.comb(degree, k) for k in range(degree + 1)])
+        assert got.shape == (s.size, degree + 1)
+        assert np.array_equal(got, binom * np.vander(s, degree + 1, increasing=True) * np.vander(1 - s, degree + 1))
+        textbook = np.array([[math.comb(degree, k) * t ** k * (1 - t) ** (degree - k) for k in range(degree + 1)]
+                             for t in s[::50]])
+        assert np.abs(got[::50] - textbook).max() < 1e-15
+        assert np.abs(got.sum(axis=1) - 1).max() < 1e-14
+
+
+def test_inv_at_radius_is_the_involute_function_of_the_pressure_angle_there():
+    """inv(acos(r_b / r)) = tan(a) - a with cos a = r_b / r, from the base circle (0)
+    to far out; 0 inside the base circle; scalars and arrays alike."""
+    base = 18.79
+    r = np.concatenate([np.linspace(base, 1.001 * base, 500), np.linspace(base, 3 * base, 500)])
+    a = np.arccos(base / r)
+    textbook = np.tan(a) - a
+    # either form rounds in the subtraction of two values of about tan(a): a few ulps of that
+    ulps = np.abs(inv_at_radius(r, base) - textbook) / (np.finfo(float).eps * np.maximum(np.tan(a), 1e-3))
+    assert ulps.max() <= 4
+    assert inv_at_radius(base, base) == 0.0 and np.all(inv_at_radius(np.array([0.5, 10.0]) * base / 10.99, base) == 0)
+    assert float(inv_at_radius(2 * base, base)) == pytest.approx(math.tan(math.pi / 3) - math.pi / 3, abs=1e-15)
