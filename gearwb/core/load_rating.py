@@ -25,6 +25,7 @@ from __future__ import annotations
 import math
 from . import materials
 from .errors import GearGeometryError
+from .involute import roll_angle
 from .load_result import LoadRating, WheelRating
 from .materials import Material, Method
 from .model import PairDesign, WheelDesign
@@ -89,8 +90,8 @@ def single_contact_factors(d: PairDesign) -> tuple[float, float]:
     """(Z_B, Z_D), ISO 6336-2: the flank stress at each wheel's inner point of
     single pair contact over the pitch point's, at least 1."""
     def m_factor(w: WheelDesign, mate: WheelDesign) -> float:
-        own = math.sqrt((w.tip_radius / w.base_radius) ** 2 - 1) - 2 * math.pi / w.teeth
-        other = (math.sqrt((mate.tip_radius / mate.base_radius) ** 2 - 1)
+        own = float(roll_angle(w.tip_radius, w.base_radius)) - 2 * math.pi / w.teeth
+        other = (float(roll_angle(mate.tip_radius, mate.base_radius))
                  - (d.contact_ratio - 1) * 2 * math.pi / mate.teeth)
         if own <= 0 or other <= 0:
             # the single-contact point lies off the flanks (tips too short for a base pitch):

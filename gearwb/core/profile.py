@@ -29,7 +29,7 @@ from .curves import MIRROR_X, Arc, BSpline, CurveJet, Fit, Segment, as_rows, fit
 from .model import PairDesign, WheelDesign
 from .errors import GearGeometryError
 from .grid_search import first_crossing
-from .involute import inv_at_radius
+from .involute import inv_at_radius, roll_angle
 
 INVOLUTE_TOLERANCE_MM = 1e-6   # as a distance from the exact curve
 CRITICAL_TANGENT_ANGLE = math.pi / 6   # ISO 6336-3's root section, external gears
@@ -145,8 +145,8 @@ def wheel_profile(d: PairDesign, w: WheelDesign) -> ToothProfile:
     tip_angle = base_point_angle - float(inv_at_radius(w.tip_radius, w.base_radius))
     _check_buildable(w, form_radius, tip_angle)
 
-    t_form = _roll_angle(form_radius, w.base_radius)
-    t_tip = _roll_angle(w.tip_radius, w.base_radius)
+    t_form = float(roll_angle(form_radius, w.base_radius))
+    t_tip = float(roll_angle(w.tip_radius, w.base_radius))
     inv_fit = fit_quintic_hermite(involute, t_form, t_tip, INVOLUTE_TOLERANCE_MM)
     # a knot where the root is rated: there the built fillet's curvature is the trochoid's
     fil_fit = fit_quintic_hermite(fillet, beta_root, beta_flank, FILLET_TOLERANCE_MM,
@@ -175,10 +175,6 @@ def require_involute_flank(w: WheelDesign) -> None:
         raise GearGeometryError(f"{w.name}: the tip circle ({w.tip_radius:.4f} mm) lies inside the base "
                                 f"circle ({w.base_radius:.4f} mm): the teeth have no involute flank; raise "
                                 "the addendum or the profile shift")
-
-
-def _roll_angle(radius: float, base_radius: float) -> float:
-    return math.sqrt(max((radius / base_radius) ** 2 - 1, 0.0))
 
 
 def _involute_jet(base_radius: float, base_point_angle: float) -> CurveJet:
