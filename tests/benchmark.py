@@ -76,6 +76,55 @@ def bench_sketch() -> list[tuple[str, str]]:
     return rows
 
 
+def bench_sketch_write() -> list[tuple[str, str]]:
+    """What a sketch write costs inside the Sketcher, for a 60- and a 400-tooth
+    wheel: emptying the sketch with and without its Block constraints (removing a
+    constraint resolves its expression path), adding the outline, adding the
+    Blocks. Medians of 7."""
+    import FreeCAD as App
+    import Sketcher
+    from gearwb import design_pair
+    from gearwb.core.profile import wheel_profile
+    from gearwb.app.sketch import construction_circles, wheel_geometry
+
+    def median_ms(prepare: Callable[[], object], step: Callable[[], object]) -> float:
+        times = []
+        for _ in range(7):
+            prepare()
+            t0 = time.perf_counter()
+            step()
+            times.append(time.perf_counter() - t0)
+        return _median(times) * 1e3
+
+    rows = []
+    doc = App.newDocument("bench_sketch_write")
+    sketch = doc.addObject("Sketcher::SketchObject", "Plain")
+    for z in (60, 400):
+        d = design_pair(PinionTeeth=20, GearTeeth=z)
+        circles, outline = construction_circles(d.gear), wheel_geometry(wheel_profile(d, d.gear))
+        blocks = [Sketcher.Constraint("Block", i) for i in range(len(outline) + len(circles))]
+
+        def add_geometry() -> None:
+            sketch.deleteAllGeometry()
+            sketch.addGeometry(circles, True)
+            sketch.addGeometry(outline, False)
+
+        def add_all() -> None:
+            add_geometry()
+            sketch.addConstraint(blocks)
+
+        empty_blocked = median_ms(add_all, sketch.deleteAllGeometry)
+        empty_free = median_ms(add_geometry, sketch.deleteAllGeometry)
+        add = median_ms(lambda: (sketch.deleteAllGeometry(), sketch.addGeometry(circles, True)),
+                        lambda: sketch.addGeometry(outline, False))
+        block = median_ms(add_geometry, lambda: sketch.addConstraint(blocks))
+        rows.append((f"in the Sketcher, writing a {z}-tooth wheel ({len(blocks)} geometries)",
+                     f"emptied {empty_blocked:.2f} ms ({empty_free:.2f} without its Blocks), "
+                     f"outline added {add:.2f} ms, Blocks added {block:.2f} ms"))
+    App.closeDocument(doc.Name)
+    return rows
+
+
 class _ObjectTimes:
     """Per object, the wall time of its part of one doc.recompute(): from the end
     of the previous object (or the start, set by the caller) to its own end."""
@@ -451,7 +500,7 @@ def bench_gui_edit() -> list[tuple[str, str]]:
     return rows
 
 
-BENCHES = [bench_design, bench_sketch, bench_pair, bench_mesh_check, bench_outputs,
+BENCHES = [bench_design, bench_sketch, bench_sketch_write, bench_pair, bench_mesh_check, bench_outputs,
            bench_against_gears_workbench, bench_gui_edit, bench_gui_startup]
 
 
